@@ -105,6 +105,10 @@ def _csr(rowptr, cols, vals):
     return scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(n, n))
 
 
+def _csr_rect(rowptr, cols, vals, n_cols):
+    return scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(rowptr.size - 1, n_cols))
+
+
 def _relative_residual(matrix, x, b):
     bnorm = np.linalg.norm(b)
     return float(np.linalg.norm(b - matrix @ x) / bnorm) if bnorm > 0 else 0.0
@@ -120,49 +124,104 @@ def _diagonal(ptr, cols, vals, out):
                 break
 
 
+def block_bounds(n, blocks):
+    """``blocks + 1`` row bounds splitting ``n`` rows into contiguous blocks of nearly equal size."""
+    return np.linspace(0, n, max(1, min(blocks, n)) + 1).round().astype(np.int64)
+
+
 @njit
-def _gauss_seidel(ptr, cols, vals, diag, x, b, forward):
-    """One Gauss-Seidel sweep on ``A x = b`` in place, rows in increasing (``forward``) or decreasing order."""
-    n = ptr.size - 1
-    for s in range(n):
-        r = s if forward else n - 1 - s
-        acc = b[r]
+def block_crossing(ptr, cols, bounds):
+    """For each row, whether any of its entries lies outside its own block's columns.
+
+    Rows ``bounds[k]:bounds[k + 1]`` form block ``k``; the entries of a row need not be sorted.
+    """
+    crossing = np.zeros(ptr.size - 1, np.bool_)
+    for blk in range(bounds.size - 1):
+        lo, hi = bounds[blk], bounds[blk + 1]
+        for r in range(lo, hi):
+            for k in range(ptr[r], ptr[r + 1]):
+                if cols[k] < lo or cols[k] >= hi:
+                    crossing[r] = True
+                    break
+    return crossing
+
+
+@parallel_njit
+def _gauss_seidel(ptr, cols, vals, diag, x, b, x_start, bounds, crossing, forward):
+    """One hybrid Gauss-Seidel sweep on ``A x = b`` in place: Gauss-Seidel inside each block of rows
+    ``bounds[k]:bounds[k + 1]`` (rows in increasing order if ``forward``, else decreasing), Jacobi between
+    blocks, which see each other's ``x`` as it was at the start of the sweep (``x_start``, overwritten;
+    ``crossing`` from :func:`block_crossing`).
+
+    The blocks run in parallel, one thread each (hypre's hybrid Gauss-Seidel; Yang & Henson 2002,
+    Appl. Numer. Math. 41, 155-177, doi:10.1016/S0168-9274(01)00115-5). The backward sweep is the
+    adjoint of the forward one with the same blocks; with one block this is plain Gauss-Seidel. The
+    result depends on the blocks, never on the number of threads that runs them.
+    """
+    x_start[:] = x
+    for blk in numba.prange(bounds.size - 1):
+        lo, hi = bounds[blk], bounds[blk + 1]
+        for s in range(hi - lo):
+            r = lo + s if forward else hi - 1 - s
+            acc = b[r]
+            if crossing[r]:
+                for k in range(ptr[r], ptr[r + 1]):
+                    c = cols[k]
+                    acc -= vals[k] * (x[c] if lo <= c < hi else x_start[c])
+            else:
+                for k in range(ptr[r], ptr[r + 1]):
+                    acc -= vals[k] * x[cols[k]]
+            x[r] += acc / diag[r]
+
+
+@parallel_njit
+def _residual(ptr, cols, vals, x, b, out):
+    for r in numba.prange(ptr.size - 1):
+        s = b[r]
         for k in range(ptr[r], ptr[r + 1]):
-            acc -= vals[k] * x[cols[k]]
-        x[r] += acc / diag[r]
+            s -= vals[k] * x[cols[k]]
+        out[r] = s
+
+
+@parallel_njit
+def _add_product(ptr, cols, vals, x, out):
+    """``out += A x`` for CSR ``A``, rows in parallel."""
+    for r in numba.prange(ptr.size - 1):
+        s = 0.0
+        for k in range(ptr[r], ptr[r + 1]):
+            s += vals[k] * x[cols[k]]
+        out[r] += s
 
 
 @njit
-def _vcycle(a_ptr, a_cols, a_vals, diag, p_ptr, p_cols, p_vals, coarse_inverse, xs, bs, rs, symmetric):
+def _vcycle(a_ptr, a_cols, a_vals, diag, bounds, crossing, p_ptr, p_cols, p_vals,
+            r_ptr, r_cols, r_vals, coarse_inverse, xs, bs, rs, symmetric):
     """``xs[0] = M bs[0]``: one V-cycle from a zero start, level 0 the finest.
 
-    Level ``l`` (vectors ``xs[l]``, ``bs[l]``, ``rs[l]``) has the matrix ``A_l`` (CSR ``a_*[l]``, diagonal
-    ``diag[l]``) and the prolongation ``P_l`` to it from level ``l + 1`` (CSR ``p_*[l]``); restriction is
-    ``P_l^T``. The coarsest level has no matrix here: it is solved with the dense ``coarse_inverse``.
-    Going down, a forward Gauss-Seidel sweep (then a backward one if ``symmetric``); going up, the
-    adjoint smoother: (a forward sweep if ``symmetric``, then) a backward one. With ``R = P^T``, adjoint
-    smoothers and an exact symmetric coarse solve, ``M`` is symmetric positive definite, as CG needs
-    (Briggs, Henson & McCormick 2000, A Multigrid Tutorial, 2nd ed., SIAM; Saad 2003, chapter 13;
-    pyamg's V-cycle with ``symmetric`` Gauss-Seidel is the same cycle).
+    Level ``l`` (vectors ``xs[l]``, ``bs[l]``, and ``rs[l]`` for the residual and the smoother's scratch)
+    has the matrix ``A_l`` (CSR ``a_*[l]``, diagonal ``diag[l]``, smoother blocks ``bounds[l]`` and
+    ``crossing[l]``), the prolongation ``P_l`` to it from level ``l + 1`` (CSR ``p_*[l]``) and the
+    restriction ``R_l = P_l^T`` (CSR ``r_*[l]``). The coarsest level has no matrix
+    here: it is solved with the dense ``coarse_inverse``. Going down, a forward (hybrid) Gauss-Seidel
+    sweep (then a backward one if ``symmetric``); going up, the adjoint smoother: (a forward sweep if
+    ``symmetric``, then) a backward one. With ``R = P^T``, adjoint smoothers and an exact symmetric
+    coarse solve, ``M`` is symmetric positive definite, as CG needs (Briggs, Henson & McCormick 2000,
+    A Multigrid Tutorial, 2nd ed., SIAM; Saad 2003, chapter 13). Every loop over rows runs in parallel
+    and none sums across threads, so ``M`` depends on the blocks only, not on the threads.
     """
     last = len(xs) - 1
     for lvl in range(last):
         x, b, r = xs[lvl], bs[lvl], rs[lvl]
         ptr, cols, vals = a_ptr[lvl], a_cols[lvl], a_vals[lvl]
         x[:] = 0.0
-        _gauss_seidel(ptr, cols, vals, diag[lvl], x, b, True)
+        blocks = bounds[lvl], crossing[lvl]
+        _gauss_seidel(ptr, cols, vals, diag[lvl], x, b, r, *blocks, True)
         if symmetric:
-            _gauss_seidel(ptr, cols, vals, diag[lvl], x, b, False)
+            _gauss_seidel(ptr, cols, vals, diag[lvl], x, b, r, *blocks, False)
+        _residual(ptr, cols, vals, x, b, r)
         coarse = bs[lvl + 1]
         coarse[:] = 0.0
-        pp, pc, pv = p_ptr[lvl], p_cols[lvl], p_vals[lvl]
-        for i in range(x.size):
-            s = b[i]
-            for k in range(ptr[i], ptr[i + 1]):
-                s -= vals[k] * x[cols[k]]
-            r[i] = s
-            for k in range(pp[i], pp[i + 1]):
-                coarse[pc[k]] += pv[k] * s
+        _add_product(r_ptr[lvl], r_cols[lvl], r_vals[lvl], r, coarse)
     b, x = bs[last], xs[last]
     for i in range(x.size):
         s = 0.0
@@ -170,19 +229,18 @@ def _vcycle(a_ptr, a_cols, a_vals, diag, p_ptr, p_cols, p_vals, coarse_inverse, 
             s += coarse_inverse[i, j] * b[j]
         x[i] = s
     for lvl in range(last - 1, -1, -1):
-        x, b, coarse = xs[lvl], bs[lvl], xs[lvl + 1]
-        pp, pc, pv = p_ptr[lvl], p_cols[lvl], p_vals[lvl]
-        for i in range(x.size):
-            for k in range(pp[i], pp[i + 1]):
-                x[i] += pv[k] * coarse[pc[k]]
+        x, b = xs[lvl], bs[lvl]
+        _add_product(p_ptr[lvl], p_cols[lvl], p_vals[lvl], xs[lvl + 1], x)
+        ptr, cols, vals = a_ptr[lvl], a_cols[lvl], a_vals[lvl]
+        blocks = bounds[lvl], crossing[lvl]
         if symmetric:
-            _gauss_seidel(a_ptr[lvl], a_cols[lvl], a_vals[lvl], diag[lvl], x, b, True)
-        _gauss_seidel(a_ptr[lvl], a_cols[lvl], a_vals[lvl], diag[lvl], x, b, False)
+            _gauss_seidel(ptr, cols, vals, diag[lvl], x, b, rs[lvl], *blocks, True)
+        _gauss_seidel(ptr, cols, vals, diag[lvl], x, b, rs[lvl], *blocks, False)
 
 
 @njit
-def amg_pcg(a_ptr, a_cols, a_vals, diag, p_ptr, p_cols, p_vals, coarse_inverse, xs, bs, rs, symmetric,
-            b, x, tol, max_iter):
+def amg_pcg(a_ptr, a_cols, a_vals, diag, bounds, crossing, p_ptr, p_cols, p_vals,
+            r_ptr, r_cols, r_vals, coarse_inverse, xs, bs, rs, symmetric, b, x, tol, max_iter):
     """CG preconditioned by :func:`_vcycle`, in place on ``x``; returns ``(iterations, relative residual)``.
 
     Saad 2003, algorithm 9.1, on the finest level's matrix; ``bs[0]`` and ``xs[0]`` carry the
@@ -208,7 +266,8 @@ def amg_pcg(a_ptr, a_cols, a_vals, diag, p_ptr, p_cols, p_vals, coarse_inverse, 
         res = np.sqrt(_dot(r, r)) / bnorm
         if res <= tol or it >= max_iter or not np.isfinite(res):
             return it, res
-        _vcycle(a_ptr, a_cols, a_vals, diag, p_ptr, p_cols, p_vals, coarse_inverse, xs, bs, rs, symmetric)
+        _vcycle(a_ptr, a_cols, a_vals, diag, bounds, crossing, p_ptr, p_cols, p_vals,
+                r_ptr, r_cols, r_vals, coarse_inverse, xs, bs, rs, symmetric)
         d[:] = z
         rz = _dot(r, z)
         while res > tol and it < max_iter:
@@ -221,7 +280,8 @@ def amg_pcg(a_ptr, a_cols, a_vals, diag, p_ptr, p_cols, p_vals, coarse_inverse, 
             it += 1
             if res <= tol:
                 break
-            _vcycle(a_ptr, a_cols, a_vals, diag, p_ptr, p_cols, p_vals, coarse_inverse, xs, bs, rs, symmetric)
+            _vcycle(a_ptr, a_cols, a_vals, diag, bounds, crossing, p_ptr, p_cols, p_vals,
+                    r_ptr, r_cols, r_vals, coarse_inverse, xs, bs, rs, symmetric)
             rz_new = _dot(r, z)
             beta = rz_new / rz
             rz = rz_new
@@ -245,6 +305,12 @@ def _gather_rows(ptr, cols, vals, rows):
     return out_ptr, out_cols, out_vals
 
 
+def _blocks(ptr, cols, blocks):
+    """``(bounds, crossing)`` of the hybrid Gauss-Seidel smoother on ``blocks`` blocks."""
+    bounds = block_bounds(ptr.size - 1, blocks)
+    return bounds, block_crossing(ptr, cols, bounds)
+
+
 def _plain_csr(matrix):
     """``(ptr, cols, vals)`` of a scipy sparse matrix, int64 indices, sorted, explicit zeros dropped."""
     matrix = scipy.sparse.csr_matrix(matrix)
@@ -263,8 +329,13 @@ class AmgPCG:
     matrices; the V-cycle (:func:`_vcycle`) and the CG loop (:func:`amg_pcg`) run in numba over plain
     arrays.
 
-    The hierarchy is reused over ``reuse`` steps (or rebuilt the step after one that needed more than
-    1.5 times the iterations of its first solve). The pressure system changes from step to step, and
+    The smoother is hybrid Gauss-Seidel (:func:`_gauss_seidel`) on ``blocks`` blocks of rows, by default
+    one per numba thread, so one thread gets plain Gauss-Seidel and two threads smooth in parallel (the
+    preconditioner, and so the solution within its tolerance, then differs at round-off between thread
+    counts).
+
+    The hierarchy is reused over ``reuse`` steps (or rebuilt the step after one that needed more
+    than 1.5 times the iterations of its first solve). The pressure system changes from step to step, and
     its unknowns come and go (free surface, active walls): the finest level is always this step's
     matrix, and its prolongation is that of the setup with its rows looked up by particle (empty for
     particles that were not unknowns then, which get smoothing but no coarse correction); the coarse
@@ -275,8 +346,9 @@ class AmgPCG:
     name = "amg_pcg"
     setup_options = {"strength": "evolution", "max_coarse": 200}
 
-    def __init__(self, tol, max_iter, reuse=50, symmetric=True):
+    def __init__(self, tol, max_iter, reuse=50, symmetric=True, blocks=None):
         self.tol, self.max_iter, self.reuse, self.symmetric = tol, max_iter, reuse, symmetric
+        self.blocks = numba.get_num_threads() if blocks is None else blocks
         self._hierarchy = None
         self._age = 0
         self._fresh_iterations = None
@@ -306,7 +378,10 @@ class AmgPCG:
         for (ptr, c, v), diag in zip(smoothed, diags):
             _diagonal(ptr, c, v, diag)
         self._hierarchy = dict(n_total=n_total, p0=(by_particle, p_cols, p_vals), a=smoothed, diag=diags,
-                               p=[_plain_csr(p) for p in prolongations[1:]], sizes=[a.shape[0] for a in matrices[1:]],
+                               blocks=[_blocks(ptr, c, self.blocks) for ptr, c, _ in smoothed],
+                               p=[_plain_csr(p) for p in prolongations[1:]],
+                               r=[_plain_csr(p.T) for p in prolongations[1:]], n_coarse=prolongations[0].shape[1],
+                               sizes=[a.shape[0] for a in matrices[1:]],
                                coarse_inverse=scipy.linalg.pinvh(matrices[-1].toarray()))
         self._age, self._fresh_iterations = 0, None
 
@@ -319,11 +394,14 @@ class AmgPCG:
         diag = np.empty(unknowns.size)
         _diagonal(rowptr, cols, vals, diag)
         a = [(rowptr, cols, vals)] + h["a"]
-        p = [_gather_rows(*h["p0"], unknowns)] + h["p"]
+        blocks = [_blocks(rowptr, cols, self.blocks)] + h["blocks"]
+        p0 = _gather_rows(*h["p0"], unknowns)
+        p = [p0] + h["p"]
+        r = [_plain_csr(_csr_rect(*p0, h["n_coarse"]).T)] + h["r"]
         xs, bs, rs = (tuple(np.zeros(m) for m in [unknowns.size] + h["sizes"]) for _ in range(3))
-        return (tuple(m[0] for m in a), tuple(m[1] for m in a), tuple(m[2] for m in a), tuple([diag] + h["diag"]),
-                tuple(m[0] for m in p), tuple(m[1] for m in p), tuple(m[2] for m in p), h["coarse_inverse"],
-                xs, bs, rs, self.symmetric)
+        return (*(tuple(m[k] for m in a) for k in range(3)), tuple([diag] + h["diag"]),
+                *(tuple(m[k] for m in blocks) for k in range(2)), *(tuple(m[k] for m in p) for k in range(3)),
+                *(tuple(m[k] for m in r) for k in range(3)), h["coarse_inverse"], xs, bs, rs, self.symmetric)
 
     def solve(self, rowptr, cols, vals, b, x0, unknowns=None, n_total=None):
         """Solve; ``unknowns`` (the particle of each row, of ``n_total``) lets the hierarchy follow them."""

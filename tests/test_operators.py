@@ -4,6 +4,7 @@ On a complete lattice the kernel's discrete moments differ from the continuous o
 sum error of the quintic spline; at h / d0 = 1.2 it is 6.2e-4 for the first moment (gradient, divergence) and, with
 eta^2 = 1e-4 h^2, 7.0e-4 for the Laplacian (8.3e-3 with eta^2 = 1e-2 h^2). The tolerance is 1e-3.
 """
+import numba
 import numpy as np
 import pytest
 import scipy.sparse
@@ -12,7 +13,7 @@ import scipy.sparse.linalg
 from solver import ppe
 from solver.geometry import lattice_kernel_sum
 from solver.kernels import w
-from solver.linsolve import SOLVERS, _vcycle, make_solver
+from solver.linsolve import SOLVERS, AmgPCG, _vcycle, make_solver
 from solver.neighbours import find_neighbours
 from solver.operators import divergence, kernel_sum, pair_quantities, pressure_acceleration
 from solver.particles import FLUID
@@ -116,12 +117,13 @@ def test_pcg_reports_non_convergence(lattice):
     assert not result.converged and result.iterations == 1 and result.residual > 1e-9
 
 
+@pytest.mark.parametrize("blocks", [1, 3])  # plain Gauss-Seidel; hybrid, Jacobi between three blocks
 @pytest.mark.parametrize("depth", [0.25, 0.04])  # a hierarchy of several levels; one small enough for one
-def test_amg_vcycle_is_symmetric_positive_definite(lattice, depth):
+def test_amg_vcycle_is_symmetric_positive_definite(lattice, depth, blocks):
     rowptr, cols, vals, b, _ = _system(lattice, seed=3, depth=depth)
-    solver = make_solver("amg_pcg", 1e-9, 5000)
+    solver = AmgPCG(1e-9, 5000, blocks=blocks)
     args = solver.cycle_arguments(rowptr, cols, vals, np.arange(b.size), b.size)
-    xs, bs = args[8], args[9]
+    xs, bs = args[-4], args[-3]
 
     def precondition(r):
         bs[0][:] = r
@@ -137,6 +139,22 @@ def test_amg_vcycle_is_symmetric_positive_definite(lattice, depth):
     exact = scipy.sparse.linalg.spsolve(scipy.sparse.csr_matrix((vals, cols, rowptr)).tocsc(), b)
     result = solver.solve(rowptr, cols, vals, b, np.zeros_like(b))
     assert result.converged and np.linalg.norm(result.x - exact) / np.linalg.norm(exact) < 1e-6
+
+
+@pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs two numba threads")
+def test_amg_pcg_does_not_depend_on_the_threads(lattice):
+    """The hybrid smoother's blocks, not the threads that run them, fix the result: same bits on 1 and 2."""
+    rowptr, cols, vals, b, _ = _system(lattice, seed=4)
+    before = numba.get_num_threads()
+    results = []
+    try:
+        for threads in (1, 2):
+            numba.set_num_threads(threads)
+            results.append(AmgPCG(1e-9, 5000, blocks=2).solve(rowptr, cols, vals, b, np.zeros_like(b)))
+    finally:
+        numba.set_num_threads(before)
+    assert all(r.converged for r in results)
+    np.testing.assert_array_equal(results[0].x, results[1].x)
 
 
 def test_amg_hierarchy_reused_as_the_unknowns_change(lattice):

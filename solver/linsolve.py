@@ -438,6 +438,8 @@ class Direct:
 SOLVERS = {cls.name: cls for cls in (JacobiPCG, AmgPCG, Direct)}
 
 
-def make_solver(name, tol, max_iter):
-    """The linear solver called ``name`` (one of :data:`SOLVERS`)."""
+def make_solver(name, tol, max_iter, amg_smoother_blocks=None):
+    """The linear solver called ``name`` (one of :data:`SOLVERS`); ``amg_smoother_blocks`` for ``amg_pcg``."""
+    if name == AmgPCG.name:
+        return AmgPCG(tol, max_iter, blocks=amg_smoother_blocks)
     return SOLVERS[name](tol, max_iter)

@@ -70,7 +70,8 @@ class Simulation:
         self.gravity = scene["gravity"]
         self.sigma0 = lattice_kernel_sum(self.d0, self.h)
         self.excitation = Excitation(scene["excitation"])
-        self.solver = make_solver(num["linear_solver"], num["pcg_tolerance"], num["pcg_max_iterations"])
+        self.solver = make_solver(num["linear_solver"], num["pcg_tolerance"], num["pcg_max_iterations"],
+                                  num["amg_smoother_blocks"])
         self.particles = build_particles(scene)
         pa = self.particles
         self.fluid = pa.kind == FLUID

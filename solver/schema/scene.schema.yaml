@@ -125,6 +125,7 @@ properties:
         enum: [jacobi_pcg, amg_pcg, direct]
         default: jacobi_pcg
         description: "jacobi_pcg: the paper's; amg_pcg: pyamg smoothed-aggregation preconditioned CG; direct: sparse LU."
+      amg_smoother_blocks: {type: [integer, "null"], minimum: 1, default: null, description: "amg_pcg: the hybrid Gauss-Seidel smoother's blocks of rows (Gauss-Seidel inside a block, Jacobi between blocks, the blocks in parallel); null means one per numba thread (plain Gauss-Seidel on one thread). A run's result depends on this number, not on the threads that run the blocks, so fix it to get the same bits on any thread count."}
       pcg_tolerance: {type: number, exclusiveMinimum: 0, default: 1.0e-9, description: "Relative residual ||b - A p|| / ||b|| at which the pressure solve stops (paper: 1e-9)."}
       pcg_max_iterations: {type: integer, minimum: 1, default: 5000, description: A solve not converged by then stops the run as diverged.}
       eta2_over_h2: {type: number, exclusiveMinimum: 0, default: 1.0e-4, description: "eta^2 / h^2 in the Laplacian (paper: 0.0001; 0.01 is common elsewhere)."}

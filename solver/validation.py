@@ -52,7 +52,7 @@ def surge_front(ds, bottom=2.0, gap=2.0, half_cell=True):
 # ----------------------------------------------------------------------------- pressure arrival
 
 
-def arrival_time(t, p, threshold=0.5, t_window=(None, None)):
+def arrival_time(t, p, threshold=0.5, t_window=(None, None), level=None):
     """Arrival of the first pressure impact in the signal ``p(t)``, within ``t_window``.
 
     ``threshold`` a number in (0, 1]: the first time ``p`` rises through ``threshold * max(p)`` (the
@@ -61,8 +61,12 @@ def arrival_time(t, p, threshold=0.5, t_window=(None, None)):
     the signal falls back below 50 % of the window's maximum. The window ``(t0, t1)`` (either end
     ``None`` for open) restricts the search to the first impact; choose it to exclude later, larger
     impacts (for instance the plunging-wave impact of a dam break) when they are not the subject.
-    Returns NaN if the signal never becomes positive in the window. The caller must make sure the
-    signal covers the whole window: on a run that stopped early the "peak" is just the last value.
+    ``level`` (Pa), if given, replaces ``threshold * max(p)``: the first time ``p`` rises through that
+    fixed pressure, for instance half the experiment's first peak, so that impact spikes of the
+    simulated signal (several times the experiment's smoothed peak at a coarse d0) do not move it.
+    Returns NaN if the signal never becomes positive in the window (or never reaches ``level``). The
+    caller must make sure the signal covers the whole window: on a run that stopped early the "peak"
+    is just the last value.
     """
     t = np.asarray(t, float)
     p = np.asarray(p, float)
@@ -74,8 +78,13 @@ def arrival_time(t, p, threshold=0.5, t_window=(None, None)):
     t, p = t[keep], p[keep]
     if t.size == 0 or not np.any(p > 0):
         return np.nan
-    peak = p.max()
-    level = (0.5 if threshold is None else threshold) * peak
+    if level is not None:
+        if threshold is None:
+            raise ValueError("arrival_time: give a threshold or a level, not level with threshold=None")
+        if not np.any(p >= level):
+            return np.nan
+    else:
+        level = (0.5 if threshold is None else threshold) * p.max()
     above = p >= level
     k = int(np.argmax(above))
     if threshold is not None:
@@ -87,10 +96,10 @@ def arrival_time(t, p, threshold=0.5, t_window=(None, None)):
     return float(t[k + int(np.argmax(p[k:stop]))])
 
 
-def peak_arrival(ds, probe, threshold=0.5, t_window=(None, None)):
+def peak_arrival(ds, probe, threshold=0.5, t_window=(None, None), level=None):
     """:func:`arrival_time` of the pressure probe ``probe`` of a run (s)."""
     series = ds["pressure"].sel(pressure_probe=probe)
-    return arrival_time(ds["time"].values, series.values, threshold, t_window)
+    return arrival_time(ds["time"].values, series.values, threshold, t_window, level)
 
 
 # ----------------------------------------------------------------------------- reference data

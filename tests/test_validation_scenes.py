@@ -233,6 +233,11 @@ def test_arrival_time_definitions():
     assert arrival_time(t, p, 0.5) == pytest.approx(0.8 - 0.02 * np.sqrt(np.log(2)), abs=1e-3)
     assert arrival_time(t, p, None) == pytest.approx(0.8, abs=1e-9)
     assert np.isnan(arrival_time(t, np.zeros_like(t)))
+    spiky = p.copy()
+    spiky[500] = 1000.0  # one impact spike, ten times the plateau
+    assert arrival_time(t, spiky, 0.5, (0, 0.7)) == pytest.approx(0.499 + 0.001 * 4 / 9, abs=1e-9)  # half the spike
+    assert arrival_time(t, spiky, 0.5, (0, 0.7), level=50.0) == pytest.approx(0.405, abs=1e-9)
+    assert np.isnan(arrival_time(t, p, 0.5, (0, 0.7), level=500.0))
 
 
 # ------------------------------------------------------------------ smoke: every validation scene

@@ -10,7 +10,9 @@ exact multiple of d0, so the simulated column has the experiment's width and hei
 at d0 = 0.01 m (1800 water particles, 30 layers in the 0.3 m column; at 0.02 m sensors 1 and 3
 are 30 % and 21 % late, at 0.01 m 13 % and 6 % with the paper's C1 wall, 5 % and 0 % with the exact
 wall condition). Dry pressure probes read 0 (probes.dry_below): before that cut sensor 4 read the C1
-dummies' pressure and "arrived" with the impact at the wall's foot.
+dummies' pressure and "arrived" with the impact at the wall's foot. Buchner at d0 = 0.01 m (7200 water
+particles, 60 layers in the 0.6 m column; at 0.02 m P1 is 12.5 % late and P2's run-up hump peaks at a
+fifth of the experiment's).
 """
 from pathlib import Path
 
@@ -173,6 +175,48 @@ def test_lobovsky_sensor4_is_dry_until_the_run_up_reaches_it(lobovsky_run):
     assert dry[0] and np.all(s4.pressure.values[dry] == 0.0)
     first_wet = ds.time.values[np.argmax(~dry)]
     assert first_wet > peak_arrival(ds, "sensor1", LOB_THRESHOLD, LOB_WINDOW)
+
+
+# ------------------------------------------------------------------ Buchner impact arrival
+BU_H = 0.6
+BU_SCALE = np.sqrt(BU_H / G)  # 0.24731 s
+BU_END = 6.0  # t sqrt(g/H): past P2's run-up hump (experiment's peak at 5.6)
+BU_WINDOWS = {"P1": (0.0, 4.5 * BU_SCALE), "P2": (0.0, BU_END * BU_SCALE)}  # P1: before the plunging impact
+
+
+@pytest.fixture(scope="module")
+def buchner_run():
+    """The paper's C1 wall at d0 = 0.01 (H / d0 = 60), amg_pcg (the same 1e-9 tolerance, to halve the cost).
+
+    benchmarks/buchner_arrival.py prints the same for the exact wall condition and other definitions.
+    """
+    scene = load_scene(SCENES / "dambreak_buchner.yaml",
+                       ["numerics.d0=0.01", f"end_time={BU_END * BU_SCALE:.4f}", "output.snapshot_times=[]",
+                        "numerics.linear_solver=amg_pcg"])
+    ds = run(scene)
+    assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
+    return ds
+
+
+# Measured at d0 = 0.01, t sqrt(g/H) against the experiment's 2.599 / 4.925 (P1 / P2): C1 2.871 / 4.611
+# (+10.5, -6.4 %); exact wall 2.847 / 4.643 (+9.5, -5.7 %).
+BU_LATE = ("with C1 the water reaches P1 late: t sqrt(g/H) = 2.871 against 2.599 (+10.5 %) at d0 = 0.01 (the exact "
+           "wall condition: +9.5 %); after the impact the simulated P1 pressure is about half the experiment's "
+           "until t sqrt(g/H) = 4.5")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sensor", ["P1", "P2"])
+def test_buchner_peak_arrival_within_10_percent(buchner_run, sensor, request):
+    """Arrival = first rise through 50 % of the first-impact peak, as for Lobovsky's sensors."""
+    if sensor == "P1":
+        request.applymarker(pytest.mark.xfail(strict=True, reason=BU_LATE))
+    ref = load_reference(f"buchner_{sensor}")
+    t_exp = arrival_time(ref.time_s, ref.value, 0.5, BU_WINDOWS[sensor])
+    t_sim = peak_arrival(buchner_run, sensor, 0.5, BU_WINDOWS[sensor])
+    assert np.isfinite(t_sim), f"no pressure at {sensor}"
+    assert abs(t_sim / t_exp - 1) <= 0.10, (
+        f"{sensor}: arrival t sqrt(g/H) sim {t_sim / BU_SCALE:.3f}, exp {t_exp / BU_SCALE:.3f}")
 
 
 # ------------------------------------------------------------------ reference data and helpers

@@ -153,7 +153,7 @@ def _gauss_seidel(ptr, cols, vals, diag, x, b, x_start, bounds, crossing, forwar
     blocks, which see each other's ``x`` as it was at the start of the sweep (``x_start``, overwritten;
     ``crossing`` from :func:`block_crossing`).
 
-    The blocks run in parallel, one thread each (hypre's hybrid Gauss-Seidel; Yang & Henson 2002,
+    The blocks run in parallel, one thread each (hypre's hybrid Gauss-Seidel; Henson & Yang 2002,
     Appl. Numer. Math. 41, 155-177, doi:10.1016/S0168-9274(01)00115-5). The backward sweep is the
     adjoint of the forward one with the same blocks; with one block this is plain Gauss-Seidel. The
     result depends on the blocks, never on the number of threads that runs them.

@@ -198,3 +198,43 @@ def test_solver_fingerprint_follows_the_solver_source(tmp_path):
     schema = copy / "schema" / "scene.schema.yaml"
     schema.write_text(schema.read_text().replace("default: 0.97", "default: 0.96"))
     assert study.solver_fingerprint(copy) != original
+
+
+def _collected_body_scene(reached):
+    """A collected scene C along density_ratio: beta 1.25 sinks to the floor by 2 s, the others drift down
+    slowly (no dive); a run whose ``reached`` time is below 10 s stopped there as diverged (NaN
+    afterwards, as collect writes it)."""
+    t = np.round(np.arange(0, 10.001, 0.01), 2)
+    betas = [0.52, 1.0, 1.25]
+    body_y = np.array([0.30 - 0.001 * t, 0.30 - 0.001 * t, np.maximum(0.30 - 0.14 * t, 0.02)])
+    elevation = np.array([[0.30 + 0.001 * k + 0.0 * t for k, _ in enumerate(betas)]])
+    for k, b in enumerate(betas):
+        body_y[k, t > reached[b]] = np.nan
+        elevation[0, k, t > reached[b]] = np.nan
+    scene = {"fluid": {"fill_depth": 0.3}, "body": {"height": 0.03}}
+    return xr.Dataset(
+        {"body_y": (("density_ratio", "time"), body_y),
+         "elevation": (("gauge", "density_ratio", "time"), elevation),
+         "pressure": (("pressure_probe", "density_ratio", "time"), np.zeros((0, 3, t.size))),
+         "time_reached": ("density_ratio", [reached[b] for b in betas]),
+         "status": ("density_ratio", ["completed" if reached[b] >= 10 else "diverged" for b in betas])},
+        coords={"time": t, "density_ratio": betas, "gauge": ["P4"], "pressure_probe": np.array([], dtype=str),
+                "d0": 0.005},
+        attrs={"scene_name": "C", "sweep_dimensions": "density_ratio", "scene": yaml.safe_dump(scene)})
+
+
+def test_claims_do_not_read_a_diverged_run_as_a_result():
+    """A body run that diverged at 1.41 s neither 'does not dive' nor enters a 0-10 s mean (seen at d0 = 0.005)."""
+    import importlib
+    claims = importlib.import_module("claims")
+    config = {"select": {"bc": "neumann", "beta": 0.52}, "scenes": {"C": {"paper_end_time": 10.0}}}
+    diverged = {"C": _collected_body_scene({0.52: 10.0, 1.0: 1.41, 1.25: 10.0})}
+    with pytest.raises(claims.Unmeasurable, match=r"does not dive by 1\.41 s \(the run diverged at 1\.41 s\)"):
+        claims.claim6(diverged, config)
+    with pytest.raises(claims.Unmeasurable, match=r"beta 1 run diverged at 1\.41 s"):
+        claims.claim7(diverged, config)
+    complete = {"C": _collected_body_scene({0.52: 10.0, 1.0: 10.0, 1.25: 10.0})}
+    measured, ok, _ = claims.claim6(complete, config)  # no dive by 10 s: a wrong behaviour, not unmeasurable
+    assert not ok and "does not dive by 10 s" in measured and "reaches the bottom at 1.99 s" in measured
+    measured, ok, _ = claims.claim7(complete, config)
+    assert ok and "beta 1.25: 0.302 m" in measured

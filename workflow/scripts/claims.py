@@ -75,6 +75,15 @@ def status(ds, p):
     return str(ds["status"].sel(p).values)
 
 
+def reached(ds, p):
+    """Simulated time the run at ``p`` reached (s): the collected time base is longer for a run that stopped."""
+    return float(ds["time_reached"].sel(p))
+
+
+def stopped_note(ds, p):
+    return "" if status(ds, p) == "completed" else f" (the run {status(ds, p)} at {reached(ds, p):.3g} s)"
+
+
 def claim1(d, config):
     (a,) = need(d, "A")
     w, dt = config["metrics"]["smoothing_window"], config["output"]["sample_interval"]
@@ -161,31 +170,36 @@ def claim6(d, config):
     parts, verdicts = [], []
     t = c["time"].values
     if 1.25 in betas:
-        y = c["body_y"].sel(point(c, config, beta=1.25)).values
+        p = point(c, config, beta=1.25)
+        y, end = c["body_y"].sel(p).values, reached(c, p)
         hit = t[(y - h / 2) < 1.5 * d0]
         t_hit = float(hit[0]) if hit.size else np.nan
-        parts.append(f"beta 1.25 reaches the bottom at {t_hit:.3g} s" if hit.size else
-                     f"beta 1.25 does not reach the bottom by {np.nanmax(t[np.isfinite(y)]):.3g} s")
-        verdicts.append((1.5 <= t_hit <= 2.5) if hit.size else (None if end_time(c) < 2.5 else False))
+        parts.append((f"beta 1.25 reaches the bottom at {t_hit:.3g} s" if hit.size else
+                      f"beta 1.25 does not reach the bottom by {end:.3g} s") + stopped_note(c, p))
+        verdicts.append((1.5 <= t_hit <= 2.5) if hit.size else (None if end < 2.5 else False))
     if 1.0 in betas:
-        y = c["body_y"].sel(point(c, config, beta=1.0)).values
+        p = point(c, config, beta=1.0)
+        y, end = c["body_y"].sel(p).values, reached(c, p)
         dive = t[y < depth - 2 * h]
-        parts.append(f"beta 1.0 dives (centre > 2 body heights below the still level) at {dive[0]:.3g} s"
-                     if dive.size else "beta 1.0 does not dive")
-        verdicts.append((2.5 <= dive[0] <= 3.5) if dive.size else (None if end_time(c) < 3.5 else False))
+        parts.append((f"beta 1.0 dives (centre > 2 body heights below the still level) at {dive[0]:.3g} s"
+                      if dive.size else f"beta 1.0 does not dive by {end:.3g} s") + stopped_note(c, p))
+        verdicts.append((2.5 <= dive[0] <= 3.5) if dive.size else (None if end < 3.5 else False))
     if 0.52 in betas:
-        y = c["body_y"].sel(point(c, config, beta=0.52)).values
+        p = point(c, config, beta=0.52)
+        y, end = c["body_y"].sel(p).values, reached(c, p)
         floats = bool(np.all(y[np.isfinite(y)] > depth - h))
-        parts.append(f"beta 0.52 {'floats' if floats else 'submerges'} (min centre height {np.nanmin(y):.3g} m)")
+        parts.append(f"beta 0.52 {'floats' if floats else 'submerges'} (min centre height {np.nanmin(y):.3g} m)"
+                     + stopped_note(c, p))
         paper_end = config["scenes"]["C"].get("paper_end_time") or 10.0
-        verdicts.append(False if not floats else (True if end_time(c) >= paper_end else None))
+        verdicts.append(False if not floats else (True if end >= paper_end else None))
     measured = "; ".join(parts)
     if not parts:
         raise Unmeasurable("none of the density ratios 0.52, 1.0, 1.25 is in the sweep")
     if any(v is False for v in verdicts):
         return measured, False, "a body does not behave as the paper says"
     if any(v is None for v in verdicts) or len(verdicts) < 3:
-        raise Unmeasurable(f"runs end at {end_time(c):g} s or not every beta ran ({measured})")
+        raise Unmeasurable(f"a run stops before the time its part of the claim needs, or not every beta ran "
+                           f"({measured})")
     return measured, True, "touch-down 2 +- 0.5 s, dive 3 +- 0.5 s, beta 0.52 above d - h throughout"
 
 
@@ -194,6 +208,11 @@ def claim7(d, config):
     betas = sorted(float(b) for b in c["density_ratio"].values)
     if len(betas) < 2:
         raise Unmeasurable("fewer than two density ratios")
+    for b in betas:
+        p = point(c, config, beta=b)
+        if status(c, p) != "completed":
+            raise Unmeasurable(f"the beta {b:g} run {status(c, p)} at {reached(c, p):.3g} s, so the mean elevations "
+                               f"would cover different times")
     means = [float(series(c, "P4", point(c, config, beta=b)).mean()) for b in betas]
     text = ", ".join(f"beta {b:g}: {m:.5g} m" for b, m in zip(betas, means))
     return (f"mean P4 elevation over 0-{end_time(c):g} s: {text}", bool(np.all(np.diff(means) > 0)),
@@ -231,4 +250,5 @@ def main(smk):
           ["Measured on the finest resolution with the selected runs (config 'select'); C1 = neumann, C2 = dirichlet."])
 
 
-main(snakemake)  # noqa: F821
+if "snakemake" in globals():  # run by Snakemake's script directive; importable by the tests otherwise
+    main(snakemake)  # noqa: F821

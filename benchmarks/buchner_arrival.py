@@ -58,7 +58,8 @@ def main():
         for probe, t_exp, own, levels, peak, peak_exp, mid, mid_exp in arrivals(ds):
             pct = [f"{a:.3f} ({100 * (a / t_exp - 1):+.1f} %)" for a in [own, *levels]]
             print(f"| {wall} | {probe} | {t_exp:.3f} | {pct[0]} | {' / '.join(pct[1:])} | "
-                  f"{peak:.3f} ({peak_exp:.3f}) | {mid:.3f} ({mid_exp:.3f}) | {float(ds.attrs['wall_time_s']):.0f} s |", flush=True)
+                  f"{peak:.3f} ({peak_exp:.3f}) | {mid:.3f} ({mid_exp:.3f}) | "
+                  f"{float(ds.attrs['wall_time_s']):.0f} s |", flush=True)
 
 
 if __name__ == "__main__":

@@ -100,13 +100,9 @@ class JacobiPCG:
         return SolveResult(x, int(it), float(res), bool(res <= self.tol))
 
 
-def _csr(rowptr, cols, vals):
+def _csr(rowptr, cols, vals, n_cols=None):
     n = rowptr.size - 1
-    return scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(n, n))
-
-
-def _csr_rect(rowptr, cols, vals, n_cols):
-    return scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(rowptr.size - 1, n_cols))
+    return scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(n, n if n_cols is None else n_cols))
 
 
 def _relative_residual(matrix, x, b):
@@ -158,7 +154,8 @@ def _gauss_seidel(ptr, cols, vals, diag, x, b, x_start, bounds, crossing, forwar
     adjoint of the forward one with the same blocks; with one block this is plain Gauss-Seidel. The
     result depends on the blocks, never on the number of threads that runs them.
     """
-    x_start[:] = x
+    if bounds.size > 2:  # one block reads no other block's x
+        x_start[:] = x
     for blk in numba.prange(bounds.size - 1):
         lo, hi = bounds[blk], bounds[blk + 1]
         for s in range(hi - lo):
@@ -397,7 +394,7 @@ class AmgPCG:
         blocks = [_blocks(rowptr, cols, self.blocks)] + h["blocks"]
         p0 = _gather_rows(*h["p0"], unknowns)
         p = [p0] + h["p"]
-        r = [_plain_csr(_csr_rect(*p0, h["n_coarse"]).T)] + h["r"]
+        r = [_plain_csr(_csr(*p0, h["n_coarse"]).T)] + h["r"]
         xs, bs, rs = (tuple(np.zeros(m) for m in [unknowns.size] + h["sizes"]) for _ in range(3))
         return (*(tuple(m[k] for m in a) for k in range(3)), tuple([diag] + h["diag"]),
                 *(tuple(m[k] for m in blocks) for k in range(2)), *(tuple(m[k] for m in p) for k in range(3)),

@@ -275,15 +275,14 @@ def touches_mobile(ptr, idx, kind):
 
 
 @njit
-def collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution):
-    """Koshizuka's collision model (Koshizuka & Oka 1996; Lee et al. 2011) against walls and bodies.
+def collisions(ptr, idx, kind, x, y, u, v, distance, restitution):
+    """Koshizuka's collision model (Koshizuka & Oka 1996; Lee et al. 2011) against the walls.
 
     A fluid or body particle ``i`` closer than ``distance`` to a wall particle ``j`` and approaching it
     loses the approaching normal velocity, ``u_i -= (1 + e) (u_ij . n) n`` with ``n = r_ij / |r_ij|``
-    (walls do not move). A fluid particle approaching a body particle exchanges the momentum-conserving
-    impulse ``J = (1 + e) (u_ij . n) m_i m_j / (m_i + m_j)``; the rigid-body projection then gathers the
-    body's share. Free-surface particles carry p = 0 and so feel no pressure from a wall or a body:
-    without this they would pass through. Serial, hence deterministic. Returns the number of collisions.
+    (walls do not move). Free-surface particles carry p = 0 and so feel no pressure from a wall:
+    without this they would pass through. Fluid against a body: :func:`body_collisions`. Serial,
+    hence deterministic. Returns the number of collisions.
     """
     d2 = distance * distance
     hits = 0
@@ -292,8 +291,7 @@ def collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution):
             continue
         for k in range(ptr[i], ptr[i + 1]):
             j = idx[k]
-            against_wall = kind[j] == WALL
-            if not (against_wall or (kind[i] != BODY and kind[j] == BODY)):
+            if kind[j] != WALL:
                 continue
             dx = x[i] - x[j]
             dy = y[i] - y[j]
@@ -303,17 +301,66 @@ def collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution):
             r = np.sqrt(r2)
             nx = dx / r
             ny = dy / r
-            vn = (u[i] - u[j]) * nx + (v[i] - v[j]) * ny
+            vn = u[i] * nx + v[i] * ny
             if vn >= 0.0:
                 continue
-            if against_wall:
-                u[i] -= (1.0 + restitution) * vn * nx
-                v[i] -= (1.0 + restitution) * vn * ny
-            else:
-                impulse = (1.0 + restitution) * vn * mass[i] * mass[j] / (mass[i] + mass[j])
-                u[i] -= impulse / mass[i] * nx
-                v[i] -= impulse / mass[i] * ny
-                u[j] += impulse / mass[j] * nx
-                v[j] += impulse / mass[j] * ny
+            u[i] -= (1.0 + restitution) * vn * nx
+            v[i] -= (1.0 + restitution) * vn * ny
+            hits += 1
+    return hits
+
+
+@njit
+def body_collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution, rigid):
+    """The collision model between fluid particles and a rigid body, after the body's projection.
+
+    ``rigid = [c_x, c_y, T_x, T_y, omega, M, I]``: centre, velocity, angular velocity, mass and moment
+    of inertia. A body particle ``j`` moves with ``u_j = T + omega e_z x q_j``, ``q_j = r_j - c``. A
+    fluid particle ``i`` closer than ``distance`` to ``j`` and approaching it, ``v_n = (u_i - u_j) . n
+    < 0`` with ``n = r_ij / |r_ij|``, exchanges with the body the impulse of a rigid contact,
+
+    .. math::
+        J = -(1 + e) v_n \\Big/ \\left(\\frac{1}{m_i} + \\frac{1}{M} + \\frac{(q_j \\times n)^2}{I}\\right),
+        \\quad u_i \\mathrel{+}= \\frac{J}{m_i} n, \\quad T \\mathrel{-}= \\frac{J}{M} n, \\quad
+        \\omega \\mathrel{-}= \\frac{J (q_j \\times n)}{I},
+
+    which conserves linear and angular momentum and keeps the body rigid (Baraff 1989 for the impulse).
+    Judged against the rigid velocities, not the particle velocities before the projection: a water
+    particle resting on a turning body otherwise creeps into it by a few thousandths of d0 per step
+    (scene C, beta 1.0, d0 = 0.005 diverged so at 1.41 s). Updates ``rigid`` in place, not ``u, v``
+    of the body particles; serial, hence deterministic. Returns the number of collisions.
+    """
+    d2 = distance * distance
+    cx, cy, inv_mass, inv_inertia = rigid[0], rigid[1], 1.0 / rigid[5], 1.0 / rigid[6]
+    hits = 0
+    for i in range(kind.size):
+        if kind[i] == WALL or kind[i] == BODY:
+            continue
+        for k in range(ptr[i], ptr[i + 1]):
+            j = idx[k]
+            if kind[j] != BODY:
+                continue
+            dx = x[i] - x[j]
+            dy = y[i] - y[j]
+            r2 = dx * dx + dy * dy
+            if r2 >= d2 or r2 == 0.0:
+                continue
+            r = np.sqrt(r2)
+            nx = dx / r
+            ny = dy / r
+            qx = x[j] - cx
+            qy = y[j] - cy
+            uj = rigid[2] - rigid[4] * qy
+            vj = rigid[3] + rigid[4] * qx
+            vn = (u[i] - uj) * nx + (v[i] - vj) * ny
+            if vn >= 0.0:
+                continue
+            q_cross_n = qx * ny - qy * nx
+            impulse = -(1.0 + restitution) * vn / (1.0 / mass[i] + inv_mass + q_cross_n * q_cross_n * inv_inertia)
+            u[i] += impulse / mass[i] * nx
+            v[i] += impulse / mass[i] * ny
+            rigid[2] -= impulse * inv_mass * nx
+            rigid[3] -= impulse * inv_mass * ny
+            rigid[4] -= impulse * q_cross_n * inv_inertia
             hits += 1
     return hits

@@ -36,7 +36,21 @@ class RigidBody:
         qx, qy = self.offsets()
         self.velocity = np.array([np.dot(self.mass, u), np.dot(self.mass, v)]) / self.total_mass
         self.omega = float(np.dot(self.mass, qx * v - qy * u)) / self.inertia
+        return self.particle_velocities()
+
+    def particle_velocities(self):
+        """``u_k = T + omega e_z x q_k`` of every body particle."""
+        qx, qy = self.offsets()
         return self.velocity[0] - self.omega * qy, self.velocity[1] + self.omega * qx
+
+    def contact_state(self):
+        """``[c_x, c_y, T_x, T_y, omega, M, I]`` for :func:`solver.operators.body_collisions`."""
+        return np.array([*self.center, *self.velocity, self.omega, self.total_mass, self.inertia])
+
+    def set_velocity(self, state):
+        """Take the velocity and angular velocity back from a contact state."""
+        self.velocity = state[2:4].copy()
+        self.omega = float(state[4])
 
     def move(self, dt):
         """Advance the body rigidly; returns the new particle positions."""

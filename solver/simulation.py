@@ -8,7 +8,8 @@ One step ``n -> n+1``:
 3. pressure Poisson equation with density-invariance relaxation (:mod:`solver.ppe`), solved by the
    configured linear solver warm-started from ``p^n``;
 4. corrector ``u^{n+1} = u* - (dt / rho) <grad p^{n+1}>``; wall collisions
-   (:func:`solver.operators.collisions`); rigid-body projection of body particles;
+   (:func:`solver.operators.collisions`); rigid-body projection of body particles, then fluid-body
+   collisions against the rigid motion (:func:`solver.operators.body_collisions`);
 5. positions ``r^{n+1} = r^n + dt u^{n+1}`` (rigid motion for the body).
 
 The time step is ``dt = min(C h / u_max, dt_max, F sqrt(h / |g_eff|), V h^2 / nu)``, shortened evenly
@@ -25,8 +26,8 @@ from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, 
                        wall_face_points)
 from .linsolve import make_solver
 from .neighbours import bin_particles, find_neighbours
-from .operators import (divergence, interpolate, kernel_sum, pair_quantities, pressure_acceleration, touches_mobile,
-                        viscous_predictor, collisions, reflect_wall_velocity)
+from .operators import (body_collisions, collisions, divergence, interpolate, kernel_sum, pair_quantities,
+                        pressure_acceleration, reflect_wall_velocity, touches_mobile, viscous_predictor)
 from .particles import BODY, FLUID, WALL
 from .probes import Probes
 from .rigid import RigidBody
@@ -236,12 +237,18 @@ class Simulation:
         pa.u[:] = np.where(self.mobile, self._ustar + dt * self._ax, 0.0)
         pa.v[:] = np.where(self.mobile, self._vstar + dt * self._ay, 0.0)
         n_collisions = 0
-        if num["collision_distance"] > 0:
-            n_collisions = collisions(ptr, idx, pa.kind, pa.mass, pa.x, pa.y, pa.u, pa.v,
-                                      num["collision_distance"] * self.d0, num["collision_restitution"])
+        contact = num["collision_distance"] * self.d0
+        if contact > 0:
+            n_collisions = collisions(ptr, idx, pa.kind, pa.x, pa.y, pa.u, pa.v, contact,
+                                      num["collision_restitution"])
         if self.body is not None:
-            pa.u[self.body_mask], pa.v[self.body_mask] = self.body.project(pa.u[self.body_mask],
-                                                                           pa.v[self.body_mask])
+            self.body.project(pa.u[self.body_mask], pa.v[self.body_mask])
+            if contact > 0:
+                state = self.body.contact_state()
+                n_collisions += body_collisions(ptr, idx, pa.kind, pa.mass, pa.x, pa.y, pa.u, pa.v, contact,
+                                                num["collision_restitution"], state)
+                self.body.set_velocity(state)
+            pa.u[self.body_mask], pa.v[self.body_mask] = self.body.particle_velocities()
         interior = self.fluid & ~surface
         div_new = self._divergence(ptr, idx, wij, gx, gy, pa.u, pa.v, ratio)
         self.tank_work += dt * g_eff[0] * float(np.dot(pa.mass[self.mobile], pa.u[self.mobile]))

@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from solver import load_scene, run
-from solver.particles import BODY
+from solver.operators import body_collisions
+from solver.particles import BODY, FLUID
 from solver.simulation import Simulation
 
 from conftest import SCENES
@@ -37,6 +38,49 @@ def test_free_fall_is_exact_and_rigid():
     # semi-implicit Euler: y_c(t_n) = y_c(0) - g dt^2 n(n+1)/2 for a constant dt
     dt = sim.last["dt"]
     assert sim.body.center[1] == pytest.approx(np.mean(y0) - G * dt * dt * 60 * 61 / 2, rel=1e-8)
+
+
+def test_body_collision_is_a_rigid_contact():
+    """A water particle hitting the tip of a turning body: momentum kept, the contact left separating.
+
+    Body: a row of 5 particles (mass 2 each) turning about its centre; the water particle (mass 1)
+    sits 0.6 d0 above the tip particle, falling onto it. After the impulse the normal velocity relative
+    to the body's *rigid* velocity at the tip is -e times what it was, and linear and angular momentum
+    (about the origin) are unchanged to round-off.
+    """
+    d0, e = 0.01, 0.2
+    bx = np.array([-2.0, -1.0, 0.0, 1.0, 2.0]) * d0 + 0.3
+    by = np.full(5, 0.2)
+    x = np.append(bx, bx[-1])
+    y = np.append(by, by[-1] + 0.6 * d0)
+    kind = np.array([BODY] * 5 + [FLUID], np.int8)
+    mass = np.array([2.0] * 5 + [1.0])
+    u = np.zeros(6)
+    v = np.zeros(6)
+    u[5], v[5] = 0.05, -0.3
+    ptr = np.array([0, 0, 0, 0, 0, 0, 5])  # only the water particle's neighbours matter
+    idx = np.arange(5)
+    qx, qy = bx - 0.3, by - 0.2
+    M, I = 10.0, float(np.sum(2.0 * (qx**2 + qy**2)))
+    rigid = np.array([0.3, 0.2, 0.01, 0.02, 1.5, M, I])
+
+    def momenta(state):
+        T, w = state[2:4], state[4]
+        px, py = mass[5] * u[5] + M * T[0], mass[5] * v[5] + M * T[1]
+        L = mass[5] * (x[5] * v[5] - y[5] * u[5]) + M * (state[0] * T[1] - state[1] * T[0]) + I * w
+        return np.array([px, py, L])
+
+    def normal_velocity(state):
+        uj, vj = state[2] - state[4] * qy[4], state[3] + state[4] * qx[4]
+        return (u[5] - uj) * 0.0 + (v[5] - vj) * 1.0  # n points from the tip straight up
+
+    before, vn0 = momenta(rigid), normal_velocity(rigid)
+    assert vn0 < 0
+    hits = body_collisions(ptr, idx, kind, mass, x, y, u, v, 0.75 * d0, e, rigid)
+    assert hits == 1
+    assert normal_velocity(rigid) == pytest.approx(-e * vn0, rel=1e-12)
+    np.testing.assert_allclose(momenta(rigid), before, rtol=0, atol=1e-15)
+    assert u[:5].tolist() == [0.0] * 5  # the body's particles take their velocity from the rigid state
 
 
 def lowest_particle(ds, d0, width, height):

@@ -37,13 +37,14 @@ animate: [C]                   # GIF of the selected finest run of these scenes
 stability:
   d0: 0.01
   end_time: 3.0
-  run_variants: [baseline, baseline_C, beta0.1, beta3, amp4x, amp8x, fill5, fill90, cfl0.05, cfl0.5, cfl1,
+  run_variants: [baseline, baseline_C, beta0.1, beta0.1_own, beta3, amp4x, amp8x, fill5, fill90, cfl0.05, cfl0.5, cfl1,
                  alpha0, alpha1, pcg1e-3, eta2_1e-2, h1.0, h1.5, B_C1, B_C2]
   warning: {baseline_fraction: 0.1, factor: 3.0, energy_fraction: 0.01}
   variants:
     baseline: {scene: A, description: "Scene A as in the paper (resonant 1 - cos excitation, A = 0.005 m): the reference."}
     baseline_C: {scene: C, description: "Scene C as in the paper (beta = 0.52): the reference of the density-ratio variants."}
     beta0.1: {scene: C, set: {body.density_ratio: 0.1}, description: "Very light body (paper: 0.52-1.25): rides high, large added-mass ratio."}
+    beta0.1_own: {scene: C, set: {body.density_ratio: 0.1, numerics.ppe_body_density: own}, description: "The same with the body's own density in the PPE (beyond the paper)."}
     beta3: {scene: C, set: {body.density_ratio: 3.0}, description: "Heavy body: sinks through the water onto the bottom."}
     amp4x: {scene: A, end_time: 4.0, set: {excitation.amplitude: 0.02}, description: "4x the paper's amplitude at resonance: the water hits the roof."}
     amp8x: {scene: A, end_time: 4.0, set: {excitation.amplitude: 0.04}, description: "8x the paper's amplitude at resonance."}

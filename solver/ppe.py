@@ -17,6 +17,12 @@ particle sees), ``DIRICHLET`` (p = 0: free surface, and for C2 the kernel-defici
 ``ZERO`` (C1 Neumann: same Laplacian, zero right-hand side, stated in the paper) or ``HYDROSTATIC``
 (``sum_j c_ij (p_i - p_j) = sum_j c_ij rho0 g_eff . (r_i - r_j)``: the exact wall condition
 ``dp/dn = rho0 g_eff . n``, an option beyond the paper).
+
+A body lighter or heavier than water (``numerics.ppe_body_density = own``, beyond the paper) makes
+the left side ``rho0 <div((1/rho) grad p)>_i``, each pair weighted with its mean density:
+``c_ij -> c_ij 2 / (s_i + s_j)``, ``s = rho / rho0`` (the inter-particle density of multiphase ISPH),
+which keeps ``A`` symmetric. The paper's form (``water``) is ``s = 1``: every pair weighs as water,
+while the corrector moves a body particle by ``-(1/rho_s) grad p``.
 """
 import numba
 import numpy as np
@@ -43,7 +49,7 @@ def _row_counts(ptr, idx, lapf, role, counts):
 
 @parallel_njit
 def _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, rho0, gx_eff, gy_eff,
-          cols, vals, b):
+          relative_density, cols, vals, b):
     for i in numba.prange(role.size):
         if role[i] != UNKNOWN:
             continue
@@ -57,6 +63,8 @@ def _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, 
             if j == i or role[j] == EXCLUDED or lapf[k] == 0.0:
                 continue
             c = -2.0 * volume * lapf[k]
+            if relative_density.size:
+                c *= 2.0 / (relative_density[i] + relative_density[j])
             diag += c
             if role[j] == UNKNOWN:
                 cols[pos] = row_of[j]
@@ -73,10 +81,11 @@ def _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, 
             b[r] = hydro
 
 
-def assemble(ptr, idx, lapf, role, rhs_type, source, volume, x, y, rho0, g_eff):
+def assemble(ptr, idx, lapf, role, rhs_type, source, volume, x, y, rho0, g_eff, relative_density=None):
     """Assemble ``A p = b`` over the unknown particles.
 
-    Returns ``(rowptr, cols, vals, b, unknowns)``: a CSR matrix (diagonal first in each row) and the
+    ``relative_density`` ``rho_i / rho0`` of every particle weights the pairs (see the module); None:
+    every particle as water, the paper's form. Returns ``(rowptr, cols, vals, b, unknowns)``: a CSR matrix (diagonal first in each row) and the
     particle index of each row.
     """
     unknowns = np.flatnonzero(role == UNKNOWN)
@@ -90,7 +99,8 @@ def assemble(ptr, idx, lapf, role, rhs_type, source, volume, x, y, rho0, g_eff):
     vals = np.empty(rowptr[-1])
     b = np.empty(unknowns.size)
     _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, rho0,
-          float(g_eff[0]), float(g_eff[1]), cols, vals, b)
+          float(g_eff[0]), float(g_eff[1]),
+          np.empty(0) if relative_density is None else relative_density, cols, vals, b)
     return rowptr, cols, vals, b, unknowns
 
 

@@ -80,6 +80,9 @@ class Simulation:
         self.body_mask = pa.kind == BODY
         self.mobile = ~self.wall
         self.material_density = pa.mass / self.volume
+        self.ppe_density = None  # the paper: the PPE sees every particle as water
+        if self.body_mask.any() and num["ppe_body_density"] == "own":
+            self.ppe_density = np.where(self.body_mask, self.material_density / self.rho0, 1.0)
         self.body = RigidBody(pa.x[self.body_mask], pa.y[self.body_mask], pa.mass[self.body_mask]) \
             if self.body_mask.any() else None
         self.cut = baffle_cut(scene)
@@ -217,7 +220,7 @@ class Simulation:
         compression = np.maximum(ratio, 1.0) if num["density_source"] == "compression" else ratio
         source = ppe.source_term(div, compression, self.rho0, dt, num["alpha"], self.divergence_weight)
         rowptr, cols, vals, b, unknowns = ppe.assemble(ptr, idx, lapf, role, rhs_type, source, self.volume,
-                                                       pa.x, pa.y, self.rho0, g_eff)
+                                                       pa.x, pa.y, self.rho0, g_eff, self.ppe_density)
         clock = self._tick("assembly", clock)
 
         result = self.solver.solve(rowptr, cols, vals, b, pa.p[unknowns], **(

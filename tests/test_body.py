@@ -83,6 +83,37 @@ def test_body_collision_is_a_rigid_contact():
     assert u[:5].tolist() == [0.0] * 5  # the body's particles take their velocity from the rigid state
 
 
+def _first_steps(density_ratio, ppe_body_density, steps=10):
+    """Vertical velocity of a scene C body (d0 = 0.01, starting half immersed) over its first steps."""
+    scene = load_scene(SCENES / "C_floating_body.yaml", ["numerics.d0=0.01", f"body.density_ratio={density_ratio}",
+                                                          f"numerics.ppe_body_density={ppe_body_density}"])
+    sim = Simulation(scene)
+    velocity = []
+    for _ in range(steps):
+        sim.step(1.0)
+        velocity.append(sim.body.velocity[1])
+    return np.array(velocity)
+
+
+def test_paper_coupling_throws_a_light_body_out_of_the_water():
+    """The paper's form (the PPE sees a body particle as water, the corrector moves it by -(1/rho_s)
+    grad p) over-corrects a light body step after step: at beta = 0.15 its velocity alternates in sign
+    and grows (measured: -0.04, +0.08, -0.31, +0.92, -1.36, +4.5 m/s), where buoyancy alone would give
+    it at most 0.03 m/s upwards per 1 ms step. The boundary stated in the README (beta about 0.3)."""
+    v = _first_steps(0.15, "water")
+    assert np.abs(v).max() > 1.0
+    assert np.all(v[:5] * v[1:6] < 0)  # sign flips step to step
+
+
+@pytest.mark.parametrize("density_ratio", [0.15, 0.52, 1.25])
+def test_own_density_in_the_ppe_keeps_the_body_smooth(density_ratio):
+    """With numerics.ppe_body_density = own the same start is smooth: no sign flips after the first
+    step and a few centimetres per second, as gravity and buoyancy allow over 10 ms."""
+    v = _first_steps(density_ratio, "own")
+    assert np.abs(v).max() < 0.1
+    assert np.all(v[1:-1] * v[2:] > 0)
+
+
 def lowest_particle(ds, d0, width, height):
     nx, ny = round(width / d0), round(height / d0)
     c, s = np.cos(ds.body_angle), np.sin(ds.body_angle)

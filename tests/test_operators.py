@@ -84,21 +84,32 @@ def test_laplacian_of_quadratic_field(lattice):
     np.testing.assert_allclose(lap[lattice["interior"]], 6.0, rtol=1e-3)
 
 
-def _system(lattice, seed=0, depth=0.25):
+def _system(lattice, seed=0, depth=0.25, relative_density=None):
     x, y = lattice["x"], lattice["y"]
     role = np.full(x.size, ppe.UNKNOWN, np.int8)
     role[y > depth] = ppe.DIRICHLET
     rhs = np.full(x.size, ppe.SOURCE, np.int8)
     source = np.random.default_rng(seed).normal(size=x.size)
     return ppe.assemble(lattice["ptr"], lattice["idx"], lattice["lapf"], role, rhs, source, D0 * D0, x, y,
-                        1000.0, np.array([0.0, -9.81]))
+                        1000.0, np.array([0.0, -9.81]), relative_density)
 
 
-def test_ppe_matrix_is_symmetric_positive_definite(lattice):
-    rowptr, cols, vals, b, unknowns = _system(lattice)
+@pytest.mark.parametrize("densities", ["water", "mixed"])
+def test_ppe_matrix_is_symmetric_positive_definite(lattice, densities):
+    """Also with every pair weighted by its mean density (numerics.ppe_body_density = own)."""
+    mixed = np.random.default_rng(7).uniform(0.1, 3.0, lattice["x"].size) if densities == "mixed" else None
+    rowptr, cols, vals, b, unknowns = _system(lattice, relative_density=mixed)
     a = scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(b.size, b.size)).toarray()
     np.testing.assert_allclose(a, a.T, rtol=1e-12, atol=1e-12 * np.abs(a).max())
     assert np.linalg.eigvalsh(a).min() > 0
+
+
+def test_ppe_pair_densities_of_water_change_nothing(lattice):
+    """Relative densities of 1 give the paper's matrix bit for bit (2 / (1 + 1) is exactly 1)."""
+    plain = _system(lattice)
+    ones = _system(lattice, relative_density=np.ones(lattice["x"].size))
+    for a, b in zip(plain, ones):
+        assert np.array_equal(a, b)
 
 
 @pytest.mark.parametrize("name", sorted(SOLVERS))

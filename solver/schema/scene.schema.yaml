@@ -130,8 +130,12 @@ properties:
       pcg_max_iterations: {type: integer, minimum: 1, default: 5000, description: A solve not converged by then stops the run as diverged.}
       eta2_over_h2: {type: number, exclusiveMinimum: 0, default: 1.0e-4, description: "eta^2 / h^2 in the Laplacian (paper: 0.0001; 0.01 is common elsewhere)."}
       dummy_layers: {type: [integer, "null"], minimum: 1, default: null, description: "Wall dummy layers; null means ceil(3 h / d0) (a full kernel support)."}
-      collision_distance: {type: number, minimum: 0, maximum: 1, default: 0.75, description: "Koshizuka's collision model against walls and bodies: a particle closer than this times d0 to a wall (or a fluid particle to a body) particle loses its approaching velocity (0 turns it off; not in the paper, which is silent on wall penetration). Above 0.5 so that no particle slips between two dummies d0 apart."}
-      collision_restitution: {type: number, minimum: 0, maximum: 1, default: 0.2, description: Restitution coefficient of a wall collision.}
+      collision_distance: {type: number, minimum: 0, maximum: 1, default: 0.75, description: "Koshizuka's collision model against walls and bodies: a particle closer than this times d0 to a wall particle loses its approaching velocity, a fluid particle as close to a body particle exchanges a rigid-contact impulse with the body, judged against the body's rigid motion (0 turns both off; not in the paper, which is silent on wall penetration). Above 0.5 so that no particle slips between two dummies d0 apart."}
+      ppe_body_density:
+        enum: [water, own]
+        default: water
+        description: "Density a body particle has in the PPE's Laplacian: water (the paper: the same PPE as the fluid, while the corrector moves a body particle by -(1/rho_s) grad p; a body lighter than about 0.3 rho0 then oscillates step to step and is thrown out of the water, see README) or own (each pair weighted by 2 rho0 / (rho_i + rho_j), consistent with the corrector; beyond the paper)."
+      collision_restitution: {type: number, minimum: 0, maximum: 1, default: 0.2, description: Restitution coefficient of a wall or body collision.}
       max_energy_gain: {type: number, exclusiveMinimum: 0, default: 0.1, description: "A run whose mechanical energy exceeds its start value plus the tank's work by more than this times M g d (fluid mass, gravity, fill depth) is stopped as diverged: energy growing without input."}
       max_density_error: {type: number, exclusiveMinimum: 0, default: 0.5, description: "A run whose largest |rho_i / rho0 - 1| over non-surface fluid exceeds this is stopped as diverged."}
   probes:

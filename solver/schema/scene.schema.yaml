@@ -134,7 +134,7 @@ properties:
       ppe_body_density:
         enum: [water, own]
         default: water
-        description: "Density a body particle has in the PPE's Laplacian: water (the paper: the same PPE as the fluid, while the corrector moves a body particle by -(1/rho_s) grad p; a body lighter than about 0.3 rho0 then oscillates step to step and is thrown out of the water, see README) or own (each pair weighted by 2 rho0 / (rho_i + rho_j), consistent with the corrector; beyond the paper)."
+        description: "Density a body particle has in the PPE's Laplacian: water (the paper: the same PPE as the fluid, while the corrector moves a body particle by -(1/rho_s) grad p; a body lighter than 0.15-0.35 rho0, depending on its shape, then oscillates step to step and is thrown out of the water, see README) or own (each pair weighted by 2 rho0 / (rho_i + rho_j), consistent with the corrector; beyond the paper)."
       collision_restitution: {type: number, minimum: 0, maximum: 1, default: 0.2, description: Restitution coefficient of a wall or body collision.}
       max_energy_gain: {type: number, exclusiveMinimum: 0, default: 0.1, description: "A run whose mechanical energy exceeds its start value plus the tank's work by more than this times M g d (fluid mass, gravity, fill depth) is stopped as diverged: energy growing without input."}
       max_density_error: {type: number, exclusiveMinimum: 0, default: 0.5, description: "A run whose largest |rho_i / rho0 - 1| over non-surface fluid exceeds this is stopped as diverged."}

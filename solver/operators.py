@@ -275,6 +275,19 @@ def touches_mobile(ptr, idx, kind):
 
 
 @njit
+def _contact_normal(i, j, x, y, d2):
+    """``(n_x, n_y, True)``, the unit vector from ``j`` to ``i``, when the pair is closer than ``sqrt(d2)``
+    (and apart); ``(0, 0, False)`` otherwise."""
+    dx = x[i] - x[j]
+    dy = y[i] - y[j]
+    r2 = dx * dx + dy * dy
+    if r2 >= d2 or r2 == 0.0:
+        return 0.0, 0.0, False
+    r = np.sqrt(r2)
+    return dx / r, dy / r, True
+
+
+@njit
 def collisions(ptr, idx, kind, x, y, u, v, distance, restitution):
     """Koshizuka's collision model (Koshizuka & Oka 1996; Lee et al. 2011) against the walls.
 
@@ -293,14 +306,9 @@ def collisions(ptr, idx, kind, x, y, u, v, distance, restitution):
             j = idx[k]
             if kind[j] != WALL:
                 continue
-            dx = x[i] - x[j]
-            dy = y[i] - y[j]
-            r2 = dx * dx + dy * dy
-            if r2 >= d2 or r2 == 0.0:
+            nx, ny, close = _contact_normal(i, j, x, y, d2)
+            if not close:
                 continue
-            r = np.sqrt(r2)
-            nx = dx / r
-            ny = dy / r
             vn = u[i] * nx + v[i] * ny
             if vn >= 0.0:
                 continue
@@ -340,14 +348,9 @@ def body_collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution, rig
             j = idx[k]
             if kind[j] != BODY:
                 continue
-            dx = x[i] - x[j]
-            dy = y[i] - y[j]
-            r2 = dx * dx + dy * dy
-            if r2 >= d2 or r2 == 0.0:
+            nx, ny, close = _contact_normal(i, j, x, y, d2)
+            if not close:
                 continue
-            r = np.sqrt(r2)
-            nx = dx / r
-            ny = dy / r
             qx = x[j] - cx
             qy = y[j] - cy
             uj = rigid[2] - rigid[4] * qy

@@ -9,7 +9,7 @@ import numpy as np
 
 from .jit import njit, parallel_njit
 from .kernels import dw_dr, w
-from .particles import BODY, WALL
+from .particles import BODY, FLUID, WALL
 
 
 @njit
@@ -342,7 +342,7 @@ def body_collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution, rig
     cx, cy, inv_mass, inv_inertia = rigid[0], rigid[1], 1.0 / rigid[5], 1.0 / rigid[6]
     hits = 0
     for i in range(kind.size):
-        if kind[i] == WALL or kind[i] == BODY:
+        if kind[i] != FLUID:
             continue
         for k in range(ptr[i], ptr[i + 1]):
             j = idx[k]

@@ -32,11 +32,10 @@ class RigidBody:
         return c * self.offset_x - s * self.offset_y, s * self.offset_x + c * self.offset_y
 
     def project(self, u, v):
-        """Rigid velocities with the momentum of the particle velocities ``(u, v)``; updates T, omega."""
+        """Set T and omega to the momentum and angular momentum of the particle velocities ``(u, v)``."""
         qx, qy = self.offsets()
         self.velocity = np.array([np.dot(self.mass, u), np.dot(self.mass, v)]) / self.total_mass
         self.omega = float(np.dot(self.mass, qx * v - qy * u)) / self.inertia
-        return self.particle_velocities()
 
     def particle_velocities(self):
         """``u_k = T + omega e_z x q_k`` of every body particle."""

@@ -71,8 +71,8 @@ def test_body_collision_is_a_rigid_contact():
         return np.array([px, py, L])
 
     def normal_velocity(state):
-        uj, vj = state[2] - state[4] * qy[4], state[3] + state[4] * qx[4]
-        return (u[5] - uj) * 0.0 + (v[5] - vj) * 1.0  # n points from the tip straight up
+        vj = state[3] + state[4] * qx[4]
+        return v[5] - vj  # n points from the tip straight up
 
     before, vn0 = momenta(rigid), normal_velocity(rigid)
     assert vn0 < 0
@@ -99,7 +99,8 @@ def test_paper_coupling_throws_a_light_body_out_of_the_water():
     """The paper's form (the PPE sees a body particle as water, the corrector moves it by -(1/rho_s)
     grad p) over-corrects a light body step after step: at beta = 0.15 its velocity alternates in sign
     and grows (measured: -0.04, +0.08, -0.31, +0.92, -1.36, +4.5 m/s), where buoyancy alone would give
-    it at most 0.03 m/s upwards per 1 ms step. The boundary stated in the README (beta about 0.3)."""
+    it at most 0.03 m/s upwards per 1 ms step. README: the boundary lies at beta 0.3-0.35 for this
+    body, 0.15-0.25 for the thicker Archimedes block."""
     v = _first_steps(0.15, "water")
     assert np.abs(v).max() > 1.0
     assert np.all(v[:5] * v[1:6] < 0)  # sign flips step to step

@@ -85,7 +85,8 @@ def build_particles(scene):
         gx, gy, ghost_side, (left, right, top) = baffle_ghosts(baffle, wx, wy, d0, n)
         keep = ~((wx > left) & (wx < right) & (wy < top))
         wx, wy = wx[keep], wy[keep]
-        tx, ty = np.concatenate([tx, gx]), np.concatenate([ty, gy])
+        under = (tx > left) & (tx < right) & (ty < 0.0)  # each face's stack brings its own floor there
+        tx, ty = np.concatenate([tx[~under], gx]), np.concatenate([ty[~under], gy])
 
     body = scene["body"]
     if body is not None:
@@ -122,10 +123,13 @@ def baffle_ghosts(baffle, wx, wy, d0, layers):
 
     Behind a thin baffle the two stacks overlap; each is tagged with its face (``side`` -1 or +1) and
     seen only from that side (:func:`solver.operators.pair_quantities`), so every face has a full
-    kernel support and the kernel never couples the two sides through the baffle.
+    kernel support and the kernel never couples the two sides through the baffle. Each stack reaches
+    ``layers`` rows below the floor: the corner block under a face, as at a tank wall. The tank's floor
+    dummies under the baffle are left out (:func:`build_particles`); those beside it, under the other
+    side's water, belong to that side, so each side sees one complete floor of its own.
     """
     left, right, top = baffle_faces(baffle, d0)
-    rows = (np.arange(round(top / d0)) + 0.5) * d0
+    rows = (np.arange(-layers, round(top / d0)) + 0.5) * d0
     cols_left = left + (np.arange(layers) + 0.5) * d0
     cols_right = right - (np.arange(layers) + 0.5) * d0
     lx, ly = [a.ravel() for a in np.meshgrid(cols_left, rows)]
@@ -166,5 +170,5 @@ def wall_face_points(scene, particles):
     if ghost.any():
         left, right, top = baffle_faces(scene["baffle"], scene["numerics"]["d0"])
         qx[ghost] = np.where(particles.side[ghost] < 0, left, right)
-        qy[ghost] = np.minimum(particles.y[ghost], top)
+        qy[ghost] = np.clip(particles.y[ghost], 0.0, top)
     return qx, qy

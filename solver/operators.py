@@ -13,25 +13,32 @@ from .particles import BODY, FLUID, WALL
 
 
 @njit
-def _baffle_blocks(i, j, x, y, kind, side, cut_x, cut_top):
-    """Whether the baffle hides particles ``i`` and ``j`` from each other (see :func:`pair_quantities`)."""
-    if side[i] != 0 and side[j] != 0:
-        return side[i] != side[j]
-    if side[i] != 0 or side[j] != 0:
-        g = i
-        o = j
-        if side[i] == 0:
-            g = j
-            o = i
-        if kind[o] == WALL and y[o] < 0.0:  # the floor's dummies, which both faces stand on
-            return False
-        if y[o] >= cut_top:  # above the baffle: each face's own half of the baffle
-            return (x[g] - cut_x) * side[g] < -1e-12  # hide the half behind the mid-plane
-        return (x[o] - cut_x) * side[g] < 0.0
-    if (x[i] - cut_x) * (x[j] - cut_x) < 0.0:
-        yc = y[i] + (y[j] - y[i]) * (cut_x - x[i]) / (x[j] - x[i])
+def hidden_by_baffle(xi, yi, side_i, xj, yj, side_j, cut_x, cut_top):
+    """Whether the baffle hides two points from each other (the rule of :func:`pair_quantities`).
+
+    A point is a particle (``side`` its baffle face, 0 for the others) or a probe (side 0). Every
+    operator that pairs particles applies it, the collisions and the probes included, so that
+    nothing couples the two sides through the baffle.
+    """
+    if side_i != 0 and side_j != 0:
+        return side_i != side_j
+    if side_i != 0 or side_j != 0:
+        xg, sg, xo, yo = xi, side_i, xj, yj
+        if side_i == 0:
+            xg, sg, xo, yo = xj, side_j, xi, yi
+        if yo >= cut_top:  # above the baffle: each face's own half of the baffle
+            return (xg - cut_x) * sg < -1e-12  # hide the half behind the mid-plane
+        return (xo - cut_x) * sg < 0.0
+    if (xi - cut_x) * (xj - cut_x) < 0.0:
+        yc = yi + (yj - yi) * (cut_x - xi) / (xj - xi)
         return yc <= cut_top
     return False
+
+
+@njit
+def _baffle_blocks(i, j, x, y, side, cut_x, cut_top):
+    """Whether the baffle hides particles ``i`` and ``j`` from each other."""
+    return hidden_by_baffle(x[i], y[i], side[i], x[j], y[j], side[j], cut_x, cut_top)
 
 
 @parallel_njit
@@ -44,9 +51,9 @@ def pair_quantities(ptr, idx, x, y, h, eta2, kind, side, cut_x, cut_top):
     A baffle (``cut_x`` finite) hides its two sides from each other: a pair of ordinary particles
     whose segment crosses the mid-plane ``x = cut_x`` below ``cut_top`` gets zero weight; a baffle
     dummy of ``side[j] = -1`` (left face) or ``+1`` (right face) is seen only by particles on its side
-    of the mid-plane below the baffle's top, by the floor's dummies, and, above the top, only where it
-    lies in its own half of the baffle (the two halves tile the baffle once). Each face thus has a
-    full stack of dummy layers however thin the baffle is.
+    of the mid-plane below the baffle's top (the tank's floor dummies included) and, above the top,
+    only where it lies in its own half of the baffle (the two halves tile the baffle once). Each face
+    thus has a full stack of dummy layers, and its own floor under it, however thin the baffle is.
     """
     m = idx.size
     wij = np.empty(m)
@@ -61,7 +68,7 @@ def pair_quantities(ptr, idx, x, y, h, eta2, kind, side, cut_x, cut_top):
             dy = y[i] - y[j]
             r2 = dx * dx + dy * dy
             r = np.sqrt(r2)
-            if has_cut and _baffle_blocks(np.int64(i), j, x, y, kind, side, cut_x, cut_top):
+            if has_cut and _baffle_blocks(np.int64(i), j, x, y, side, cut_x, cut_top):
                 wij[k] = 0.0
                 gx[k] = 0.0
                 gy[k] = 0.0
@@ -195,16 +202,19 @@ def pressure_acceleration(ptr, idx, gx, gy, x, y, kind, p, volume, material_dens
 
 
 @parallel_njit
-def interpolate(qx, qy, x, y, values, include, h, volume, ncx, ncy, box, cell_size, cell_start, cell_particles):
+def interpolate(qx, qy, x, y, values, include, h, volume, ncx, ncy, box, cell_size, cell_start, cell_particles,
+                side, cut_x, cut_top):
     """Shepard-normalised kernel interpolation at query points.
 
-    ``f(q) = sum_j V f_j W(q - r_j) / sum_j V W(q - r_j)`` over particles with ``include[j]``; returns
+    ``f(q) = sum_j V f_j W(q - r_j) / sum_j V W(q - r_j)`` over particles with ``include[j]`` that the
+    baffle does not hide from ``q`` (:func:`hidden_by_baffle`; ``cut_x`` NaN without a baffle); returns
     ``(f, completeness)`` where ``completeness = sum_j V W`` is 1 for a full kernel support.
     """
     nq = qx.size
     f = np.zeros(nq)
     completeness = np.zeros(nq)
     radius = 3.0 * h
+    has_cut = np.isfinite(cut_x)
     for a in numba.prange(nq):
         cx = min(max(int((qx[a] - box[0]) / cell_size), 0), ncx - 1)
         cy = min(max(int((qy[a] - box[2]) / cell_size), 0), ncy - 1)
@@ -216,6 +226,8 @@ def interpolate(qx, qy, x, y, values, include, h, volume, ncx, ncy, box, cell_si
                 for t in range(cell_start[c], cell_start[c + 1]):
                     j = cell_particles[t]
                     if not include[j]:
+                        continue
+                    if has_cut and hidden_by_baffle(qx[a], qy[a], 0, x[j], y[j], side[j], cut_x, cut_top):
                         continue
                     r = np.sqrt((qx[a] - x[j]) ** 2 + (qy[a] - y[j]) ** 2)
                     if r < radius:
@@ -288,16 +300,18 @@ def _contact_normal(i, j, x, y, d2):
 
 
 @njit
-def collisions(ptr, idx, kind, x, y, u, v, distance, restitution):
+def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, cut_top):
     """Koshizuka's collision model (Koshizuka & Oka 1996; Lee et al. 2011) against the walls.
 
     A fluid or body particle ``i`` closer than ``distance`` to a wall particle ``j`` and approaching it
     loses the approaching normal velocity, ``u_i -= (1 + e) (u_ij . n) n`` with ``n = r_ij / |r_ij|``
     (walls do not move). Free-surface particles carry p = 0 and so feel no pressure from a wall:
-    without this they would pass through. Fluid against a body: :func:`body_collisions`. Serial,
-    hence deterministic. Returns the number of collisions.
+    without this they would pass through. Dummies the baffle hides from ``i`` (the other face's
+    stack, which lies in the water beside a thin baffle) are not walls to it. Fluid against a body:
+    :func:`body_collisions`. Serial, hence deterministic. Returns the number of collisions.
     """
     d2 = distance * distance
+    has_cut = np.isfinite(cut_x)
     hits = 0
     for i in range(kind.size):
         if kind[i] == WALL:
@@ -305,6 +319,8 @@ def collisions(ptr, idx, kind, x, y, u, v, distance, restitution):
         for k in range(ptr[i], ptr[i + 1]):
             j = idx[k]
             if kind[j] != WALL:
+                continue
+            if has_cut and _baffle_blocks(np.int64(i), j, x, y, side, cut_x, cut_top):
                 continue
             nx, ny, close = _contact_normal(i, j, x, y, d2)
             if not close:

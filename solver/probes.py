@@ -12,9 +12,11 @@
   vertical line ``x = x_g`` every ``d0 / 4``; the elevation is the highest ``y`` where ``c`` falls
   through 0.5 (linear interpolation), measured from the tank bottom; 0 when the gauge is dry.
   Gauges should stand at least ``3 h`` from a side wall (the wall is not water).
+- Beside a baffle a probe sees only its own side (the rule of :func:`solver.operators.hidden_by_baffle`).
 """
 import numpy as np
 
+from .geometry import baffle_cut
 from .neighbours import bin_particles
 from .operators import interpolate
 from .particles import FLUID
@@ -32,6 +34,7 @@ class Probes:
         self.elevation_names = [g["name"] for g in scene["probes"]["elevation"]]
         self.gauge_x = np.array([g["x"] for g in scene["probes"]["elevation"]], float)
         self.line_y = np.arange(0.0, scene["tank"]["height"] + 0.25 * d0, 0.25 * d0)
+        self.cut = baffle_cut(scene)
 
     def sample(self, particles, box):
         """``(pressure, completeness, elevation)`` arrays for the current particle state."""
@@ -39,7 +42,7 @@ class Probes:
         ncx, ncy, _, cell_start, cell_particles = bin_particles(x, y, box, 3.0 * self.h)
         everyone = np.ones(x.size, np.bool_)
         fluid = particles.kind == FLUID
-        grid = (ncx, ncy, box, 3.0 * self.h, cell_start, cell_particles)
+        grid = (ncx, ncy, box, 3.0 * self.h, cell_start, cell_particles, particles.side, *self.cut)
         pressure, _ = interpolate(self.px, self.py, x, y, particles.p, everyone, self.h, self.volume, *grid)
         _, completeness = interpolate(self.px, self.py, x, y, particles.p, fluid, self.h, self.volume, *grid)
         pressure[completeness < self.dry_below] = 0.0

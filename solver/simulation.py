@@ -242,8 +242,8 @@ class Simulation:
         n_collisions = 0
         contact = num["collision_distance"] * self.d0
         if contact > 0:
-            n_collisions = collisions(ptr, idx, pa.kind, pa.x, pa.y, pa.u, pa.v, contact,
-                                      num["collision_restitution"])
+            n_collisions = collisions(ptr, idx, pa.kind, pa.side, pa.x, pa.y, pa.u, pa.v, contact,
+                                      num["collision_restitution"], *self.cut)
         if self.body is not None:
             self.body.project(pa.u[self.body_mask], pa.v[self.body_mask])
             if contact > 0:
@@ -303,7 +303,7 @@ class Simulation:
         qx, qy = self.face_x[which], self.face_y[which]
         ncx, ncy, _, cell_start, cell_particles = bin_particles(pa.x, pa.y, self.box, self.radius)
         _, wet = interpolate(qx, qy, pa.x, pa.y, pa.p, self.mobile, self.h, self.volume, ncx, ncy, self.box,
-                             self.radius, cell_start, cell_particles)
+                             self.radius, cell_start, cell_particles, pa.side, *self.cut)
         return which[wet < threshold]
 
     def _tick(self, phase, since):

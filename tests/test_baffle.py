@@ -1,9 +1,112 @@
-"""The baffle: no particle crosses it, and the water's volume is kept (issue 3)."""
+"""The baffle: each face is a wall like the tank's, nothing couples the two sides, no particle crosses
+it, and the water's volume is kept (issue 3)."""
+import numpy as np
 import pytest
 
 from solver import load_scene, run
+from solver.geometry import baffle_cut, baffle_faces
+from solver.operators import collisions
+from solver.particles import FLUID, WALL
+from solver.probes import Probes
+from solver.simulation import Simulation
 
 from conftest import SCENES
+
+D0 = 0.02
+
+
+@pytest.fixture(scope="module")
+def baffle_tank():
+    """Scene D at d0 = 0.02, its particles and neighbour lists at t = 0 (nothing moved)."""
+    sim = Simulation(load_scene(SCENES / "D_baffle.yaml", [f"numerics.d0={D0}"]))
+    from solver.neighbours import find_neighbours
+    from solver.operators import pair_quantities
+
+    pa = sim.particles
+    ptr, idx = find_neighbours(pa.x, pa.y, sim.radius, sim.box)
+    wij = pair_quantities(ptr, idx, pa.x, pa.y, sim.h, sim.eta2, pa.kind, pa.side, *sim.cut)[0]
+    return sim, ptr, idx, wij
+
+
+def _particle_at(sim, x, y, kind=FLUID):
+    pa = sim.particles
+    at = np.flatnonzero((pa.kind == kind) & (np.abs(pa.x - x) < 1e-9) & (np.abs(pa.y - y) < 1e-9))
+    assert at.size == 1, (x, y, at)
+    return int(at[0])
+
+
+def _seen(sim, ptr, idx, wij, i):
+    """What particle ``i``'s kernel sees: ``{(dx, dy, kind)}`` in units of d0, weighted pairs only."""
+    pa = sim.particles
+    k = np.arange(ptr[i], ptr[i + 1])
+    k = k[wij[k] > 0]
+    j = idx[k]
+    return {(round((pa.x[m] - pa.x[i]) / D0), round((pa.y[m] - pa.y[i]) / D0), int(pa.kind[m])) for m in j}
+
+
+def test_baffle_foot_is_a_tank_corner(baffle_tank):
+    """The water at the foot of each face, and the first dummy behind it, see what they would see in a
+    corner of the tank: the same water, dummies and floor, neighbour for neighbour. (Before each face
+    had its own floor, the foot particle's support had a hole under the far half of the baffle, and the
+    plain pressure gradient pulled it into the corner.)"""
+    sim, ptr, idx, wij = baffle_tank
+    left, right, _ = baffle_faces(sim.scene["baffle"], D0)
+    length = sim.scene["tank"]["length"]
+    half = 0.5 * D0
+    pairs = [((left - half, half), (length - half, half)),  # water at the left face / at the right wall
+             ((right + half, half), (half, half))]
+    for (bx, by), (tx, ty) in pairs:
+        assert _seen(sim, ptr, idx, wij, _particle_at(sim, bx, by)) == \
+            _seen(sim, ptr, idx, wij, _particle_at(sim, tx, ty))
+    pa = sim.particles
+    ghost = np.flatnonzero((pa.side == -1) & (np.abs(pa.x - (left + half)) < 1e-9) & (np.abs(pa.y - half) < 1e-9))
+    assert ghost.size == 1
+    assert _seen(sim, ptr, idx, wij, int(ghost[0])) == \
+        _seen(sim, ptr, idx, wij, _particle_at(sim, length + half, half, WALL))
+
+
+def test_collisions_ignore_the_other_faces_dummies(baffle_tank):
+    """Beside a thin baffle the other face's dummy stack lies in the water; those dummies are not walls
+    to it. (Scene D with C2 diverged at 0.41 s when the foot particle, bounced off them, was driven
+    through the floor.) The floor still stops a particle."""
+    sim, ptr, idx, _ = baffle_tank
+    pa = sim.particles
+    left, right, _ = baffle_faces(sim.scene["baffle"], D0)
+    hidden = np.flatnonzero((pa.side == 1) & (pa.x < left) & (pa.y > 2 * D0) & (pa.y < 3 * D0))
+    assert hidden.size, "the right face's stack should reach into the left water at this d0"
+    g = int(hidden[0])
+    i = _particle_at(sim, pa.x[g], pa.y[g])
+    x, y = pa.x.copy(), pa.y.copy()
+    u, v = np.zeros(pa.n), np.zeros(pa.n)
+    x[i] -= 0.3 * D0  # 0.3 d0 from the hidden dummy, heading for it
+    u[i] = 1.0
+    hits = collisions(ptr, idx, pa.kind, pa.side, x, y, u, v, 0.75 * D0, 0.2, *sim.cut)
+    assert hits == 0 and u[i] == 1.0 and v[i] == 0.0
+    foot = _particle_at(sim, left - 0.5 * D0, 0.5 * D0)
+    y[foot] -= 0.3 * D0
+    v[:] = 0.0
+    u[:] = 0.0
+    v[foot] = -1.0
+    hits = collisions(ptr, idx, pa.kind, pa.side, x, y, u, v, 0.75 * D0, 0.2, *sim.cut)
+    assert hits >= 1 and v[foot] > 0.0
+
+
+def test_probes_see_one_side_of_the_baffle(baffle_tank):
+    """A pressure probe on a face reads that side's water and dummies only: with p = 1 on the left side
+    and 2 on the right, a probe on each face reads exactly 1 and 2."""
+    sim, _, _, _ = baffle_tank
+    pa = sim.particles
+    cut_x, _ = baffle_cut(sim.scene)
+    left, right, top = baffle_faces(sim.scene["baffle"], D0)
+    left_side = np.where(pa.side != 0, pa.side < 0, pa.x < cut_x)
+    pa.p[:] = np.where(left_side, 1.0, 2.0)
+    scene = dict(sim.scene)
+    scene["probes"] = dict(sim.scene["probes"], pressure=[{"name": "left_face", "x": left, "y": 0.5 * top},
+                                                          {"name": "right_face", "x": right, "y": 0.5 * top}],
+                           elevation=[])
+    pressure, completeness, _ = Probes(scene, sim.h).sample(pa, sim.box)
+    np.testing.assert_allclose(pressure, [1.0, 2.0], rtol=0, atol=1e-12)
+    assert np.all(completeness > 0.4)
 
 
 @pytest.mark.slow

@@ -14,7 +14,11 @@ from .simulation import STEP_DIAGNOSTICS, Diverged, Simulation
 
 
 def output_times(scene):
-    """Probe sample times and snapshot times, merged and sorted: the step lands on each one."""
+    """Probe sample times and snapshot times, merged and sorted: the step lands on each one.
+
+    A snapshot time within :data:`SAME_TIME` of a sample time (2.8 and ``28 * 0.1 =
+    2.8000000000000003``) is taken at that sample, not as a second target a round-off later.
+    """
     end = scene["end_time"]
     interval = scene["output"]["sample_interval"]
     samples = np.arange(0.0, end + 0.5 * interval, interval)
@@ -22,7 +26,16 @@ def output_times(scene):
     if samples[-1] < end * (1 - 1e-12):
         samples = np.append(samples, end)
     snaps = np.asarray(scene["output"]["snapshot_times"], float)
-    return samples, np.unique(np.concatenate([samples, snaps]))
+    extra = snaps[~np.array([_at(samples, t) for t in snaps], bool)]
+    return samples, np.unique(np.concatenate([samples, extra]))
+
+
+SAME_TIME = 1e-9  # s: output times closer than this are one time
+
+
+def _at(times, t):
+    """Whether ``t`` is one of ``times`` (to :data:`SAME_TIME`)."""
+    return bool(np.any(np.abs(np.asarray(times) - t) <= SAME_TIME))
 
 
 class Recorder:
@@ -122,8 +135,7 @@ def run(scene, output=None, progress=False, max_steps=None, checkpoint=None, che
     spent = checkpoints.restore(checkpoint, sim, rec) if checkpoint else None
     spent = spent or 0.0
     samples, targets = output_times(scene)
-    sample_set = set(np.round(samples, 12))
-    snap_set = set(np.round(scene["output"]["snapshot_times"], 12))
+    snaps = scene["output"]["snapshot_times"]
     every = scene["output"]["diagnostics_every"]
     bar = _progress(scene, sim) if progress else None
     start = wallclock.perf_counter()
@@ -133,22 +145,24 @@ def run(scene, output=None, progress=False, max_steps=None, checkpoint=None, che
         try:
             if sim.n_steps == 0:  # t = 0
                 rec.sample()
-                if 0.0 in snap_set:
+                if _at(snaps, 0.0):
                     rec.snapshot()
             for target in targets[targets > sim.t + 1e-12]:
-                while sim.t < target - 1e-12:
+                out_of_steps = False
+                while sim.t < target - 1e-12 and not out_of_steps:
                     diag = sim.step(target)
                     if sim.n_steps % every == 0:
                         rec.record_step(diag)
                     if bar is not None:
                         _advance(bar, sim, diag, start)
-                    if max_steps is not None and sim.n_steps >= max_steps:
-                        raise StopIteration
-                key = round(target, 12)
-                if key in sample_set:
-                    rec.sample()
-                if key in snap_set:
-                    rec.snapshot()
+                    out_of_steps = max_steps is not None and sim.n_steps >= max_steps
+                if sim.t >= target - 1e-12:  # record the output time reached, also by the last step allowed
+                    if _at(samples, target):
+                        rec.sample()
+                    if _at(snaps, target):
+                        rec.snapshot()
+                if out_of_steps:
+                    raise StopIteration
                 if checkpoint and wallclock.perf_counter() - last_save > checkpoint_every:
                     checkpoints.save(checkpoint, sim, rec, spent + wallclock.perf_counter() - start)
                     last_save = wallclock.perf_counter()
@@ -159,8 +173,8 @@ def run(scene, output=None, progress=False, max_steps=None, checkpoint=None, che
                 rec.record_step(sim.last)  # the step that tripped the detector
         except StopIteration:
             status, reason = "stopped", f"stopped after max_steps = {max_steps}"
-        except KeyboardInterrupt:
-            if checkpoint:
+        except KeyboardInterrupt as err:
+            if checkpoint and isinstance(err, _StopAtOutputTime):  # a consistent state: between steps
                 checkpoints.save(checkpoint, sim, rec, spent + wallclock.perf_counter() - start)
             raise
         finally:
@@ -178,12 +192,17 @@ def run(scene, output=None, progress=False, max_steps=None, checkpoint=None, che
     return ds
 
 
+class _StopAtOutputTime(KeyboardInterrupt):
+    """The interrupt raised between steps, at an output time: the run's state may be checkpointed."""
+
+
 class _StopRequest:
     """Set by SIGTERM or SIGINT; the run loop checks it at each output time (a few steps apart).
 
     The handler only records the signal: an exception raised inside it would surface in whatever
     numba kernel is running, as a ``SystemError`` instead of an interrupt, and the run would end as
-    failed without its checkpoint. A second signal interrupts at once.
+    failed without its checkpoint. A second signal interrupts at once, wherever the run is (in the
+    middle of a step, say), so nothing is saved then: the last periodic checkpoint stays.
     """
 
     def __init__(self):
@@ -196,7 +215,7 @@ class _StopRequest:
 
     def check(self):
         if self.signum is not None:
-            raise KeyboardInterrupt(f"signal {self.signum}")
+            raise _StopAtOutputTime(f"signal {self.signum}")
 
 
 @contextlib.contextmanager

@@ -97,3 +97,62 @@ def test_signal_handler_defers_the_stop_to_the_run_loop():
         request.check()
     with pytest.raises(KeyboardInterrupt):
         request.handler(signal.SIGTERM, None)
+
+
+E_TINY = ["numerics.d0=0.03", "end_time=0.05"]
+
+
+def test_a_snapshot_at_a_sample_time_is_one_output_time():
+    """2.8 s is a snapshot of scene B and, as 28 x 0.1 = 2.8000000000000003, a sample: one target, not two
+    a round-off apart (collect then refused the run's duplicate time)."""
+    from solver.runner import output_times
+
+    _, targets = output_times(load_scene(SCENES / "B_low_fill.yaml"))
+    assert np.all(np.diff(targets) > 1e-9)
+    ds = run(load_scene(SCENES / "E_free_sloshing.yaml", E_TINY + ["output.snapshot_times=[0.03]",
+                                                                    "output.sample_interval=0.01"]))
+    assert np.all(np.diff(ds.time.values) > 0) and ds.time.size == 6 and ds.snapshot_time.size == 1
+
+
+def test_stop_on_an_output_time_resumes_without_losing_it(tmp_path):
+    """max_steps ending exactly on a sample and snapshot time (dt = dt_max = 1e-3 s, 20 steps = 0.02 s)."""
+    scene = load_scene(SCENES / "E_free_sloshing.yaml", E_TINY + ["output.snapshot_times=[0.02]"])
+    full = run(scene)
+    checkpoint = tmp_path / "edge.checkpoint"
+    first = run(scene, checkpoint=checkpoint, max_steps=20)
+    assert first.attrs["status"] == "stopped" and abs(first.attrs["time_reached"] - 0.02) < 1e-12
+    resumed = run(scene, checkpoint=checkpoint)
+    for name in ["time", "snapshot_time", "pressure", "elevation", "particle_x"]:
+        xr.testing.assert_equal(resumed[name], full[name])
+
+
+def test_a_second_signal_mid_step_keeps_the_consistent_checkpoint(tmp_path, monkeypatch):
+    """A second SIGTERM arriving inside a step interrupts at once and saves nothing: the resumed run
+    (from the start, as no periodic checkpoint was due) equals the uninterrupted one. Saving there put
+    one step's velocities beside the previous step's positions."""
+    import os
+    import signal
+
+    import solver.simulation as simulation
+
+    scene = load_scene(SCENES / "E_free_sloshing.yaml", E_TINY + ["output.snapshot_times=[]"])
+    full = run(scene)
+    calls = [0]
+    real = simulation.collisions
+
+    def signalling(*args):
+        calls[0] += 1
+        hits = real(*args)
+        if calls[0] in (15, 16):  # the second arrives in step 16, between its velocity and position updates
+            os.kill(os.getpid(), signal.SIGTERM)
+        return hits
+
+    monkeypatch.setattr(simulation, "collisions", signalling)
+    checkpoint = tmp_path / "sig.checkpoint"
+    with pytest.raises(KeyboardInterrupt):
+        run(scene, checkpoint=checkpoint)
+    monkeypatch.setattr(simulation, "collisions", real)
+    assert not checkpoint.exists()
+    resumed = run(scene, checkpoint=checkpoint)
+    for name in ["pressure", "elevation"]:
+        xr.testing.assert_equal(resumed[name], full[name])

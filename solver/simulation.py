@@ -206,16 +206,7 @@ class Simulation:
                           g_eff[0], g_eff[1], self._ustar, self._vstar)
 
         surface = ratio < num["free_surface_threshold"]
-        role = np.where(surface, ppe.DIRICHLET, ppe.UNKNOWN).astype(np.int8)
-        rhs_type = np.full(pa.n, ppe.SOURCE, np.int8)
-        if self.wall.any():
-            active_wall = self.wall & touches_mobile(ptr, idx, pa.kind)
-            if self.wall_rhs != ppe.SOURCE:  # C1 and hydrostatic: every active dummy is an unknown
-                role[self.wall] = ppe.UNKNOWN
-                if num["dry_wall_threshold"] > 0:
-                    role[self.dry_walls(active_wall, num["dry_wall_threshold"])] = ppe.DIRICHLET
-            role[self.wall & ~active_wall] = ppe.EXCLUDED
-            rhs_type[self.wall] = self.wall_rhs
+        role, rhs_type = self.pressure_roles(ptr, idx, surface)
         div = self._divergence(ptr, idx, wij, gx, gy, self._ustar, self._vstar, ratio)
         compression = np.maximum(ratio, 1.0) if num["density_source"] == "compression" else ratio
         source = ppe.source_term(div, compression, self.rho0, dt, num["alpha"], self.divergence_weight)
@@ -289,6 +280,32 @@ class Simulation:
                            f"= {num['max_density_error']}")
         self._tick("rest", clock)
         return self.last
+
+    def pressure_roles(self, ptr, idx, surface):
+        """Each particle's role in the PPE and its right-hand side type (:mod:`solver.ppe`).
+
+        Free-surface fluid and body particles are Dirichlet (p = 0). C1 and the hydrostatic condition:
+        every dummy a fluid or body particle sees is an unknown. C2: the free-surface test holds for
+        dummies too, so the kernel-deficient outer layers, which no water sees but the inner layers
+        do, enter their equations as p = 0, and the other dummies take the fluid's right-hand side.
+        Dummies left over (no water sees them, and for C2 not deficient) are out of the equation.
+        """
+        pa = self.particles
+        num = self.scene["numerics"]
+        role = np.where(surface, ppe.DIRICHLET, ppe.UNKNOWN).astype(np.int8)
+        rhs_type = np.full(pa.n, ppe.SOURCE, np.int8)
+        if self.wall.any():
+            active_wall = self.wall & touches_mobile(ptr, idx, pa.kind)
+            idle = self.wall & ~active_wall
+            if self.wall_rhs == ppe.SOURCE:  # C2
+                idle &= ~surface
+            else:  # C1 and hydrostatic: every active dummy is an unknown
+                role[self.wall] = ppe.UNKNOWN
+                if num["dry_wall_threshold"] > 0:
+                    role[self.dry_walls(active_wall, num["dry_wall_threshold"])] = ppe.DIRICHLET
+            role[idle] = ppe.EXCLUDED
+            rhs_type[self.wall] = self.wall_rhs
+        return role, rhs_type
 
     def dry_walls(self, active, threshold):
         """Active dummies whose wall face has less than ``threshold`` of a kernel of water beside it.

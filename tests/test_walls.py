@@ -74,3 +74,33 @@ def test_dry_wall_probe_reads_nothing():
     assert float(dry_ungated.pressure[-1]) > 50.0  # the dummies' pressure, which the cut removes
     assert float(runs[0.1].pressure.sel(pressure_probe="dry")[-1]) == 0.0
     np.testing.assert_array_equal(runs[0.1].pressure.sel(pressure_probe="wet"), runs[0.0].pressure.sel(pressure_probe="wet"))
+
+
+@pytest.mark.parametrize("wall_pressure", ["neumann", "dirichlet"])
+def test_c2_pins_the_kernel_deficient_dummy_layer(wall_pressure):
+    """C2 applies the free-surface test to dummies: the outer layer of the side wall, kernel-deficient
+    and seen by no water, is p = 0 in the equations of the layer inside it (which then has a positive
+    row sum); with C1 that layer is out of the equation and the inner layer's row sums to zero. (C2's
+    outer layer was left out as C1's is, so no dummy under water was ever pinned.)"""
+    from solver import ppe
+    from solver.particles import WALL
+
+    sim = Simulation(load_scene(SCENES / "hydrostatic.yaml", ["numerics.d0=0.01",
+                                                              f"numerics.wall_pressure={wall_pressure}"]))
+    pa = sim.particles
+    ptr, idx = find_neighbours(pa.x, pa.y, sim.radius, sim.box)
+    wij, _, _, lapf = pair_quantities(ptr, idx, pa.x, pa.y, sim.h, sim.eta2, pa.kind, pa.side, *sim.cut)
+    ratio = kernel_sum(ptr, wij) / sim.sigma0
+    role, rhs_type = sim.pressure_roles(ptr, idx, ratio < sim.scene["numerics"]["free_surface_threshold"])
+    layer = [np.flatnonzero((pa.kind == WALL) & np.isclose(pa.x, -(k + 0.5) * 0.01) & np.isclose(pa.y, 0.105))[0]
+             for k in range(4)]
+    rowptr, cols, vals, _, unknowns = ppe.assemble(ptr, idx, lapf, role, rhs_type, np.zeros(pa.n), sim.volume,
+                                                   pa.x, pa.y, sim.rho0, np.array([0.0, -9.81]))
+    r = int(np.flatnonzero(unknowns == layer[2])[0])
+    row_sum = vals[rowptr[r]:rowptr[r + 1]].sum() / vals[rowptr[r]]
+    if wall_pressure == "dirichlet":
+        assert role[layer[3]] == ppe.DIRICHLET and all(role[k] == ppe.UNKNOWN for k in layer[:3])
+        assert row_sum > 0.01
+    else:
+        assert role[layer[3]] == ppe.EXCLUDED
+        assert abs(row_sum) < 1e-12

@@ -37,9 +37,13 @@ def _inside(x, y, x0, x1, y0, y1):
 
 
 def _snap(centre, n, d0):
-    """The centre nearest to ``centre`` for which ``n`` particles spaced ``d0`` sit on the water lattice."""
+    """The centre nearest to ``centre`` for which ``n`` particles spaced ``d0`` sit on the water lattice.
+
+    A tie (an odd ``n`` centred on a lattice line: scene C's 3-particle-high body at d0 = 0.01 on the
+    surface at 0.3 m) goes down, whatever the round-off of ``centre / d0``.
+    """
     shift = 0.5 * d0 if n % 2 else 0.0
-    return round((centre - shift) / d0) * d0 + shift
+    return math.ceil((centre - shift) / d0 - 0.5 - 1e-9) * d0 + shift
 
 
 def body_lattice(body, d0):

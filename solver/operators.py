@@ -303,18 +303,19 @@ def _contact_normal(i, j, x, y, d2):
 def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, cut_top):
     """Koshizuka's collision model (Koshizuka & Oka 1996; Lee et al. 2011) against the walls.
 
-    A fluid or body particle ``i`` closer than ``distance`` to a wall particle ``j`` and approaching it
+    A fluid particle ``i`` closer than ``distance`` to a wall particle ``j`` and approaching it
     loses the approaching normal velocity, ``u_i -= (1 + e) (u_ij . n) n`` with ``n = r_ij / |r_ij|``
     (walls do not move). Free-surface particles carry p = 0 and so feel no pressure from a wall:
     without this they would pass through. Dummies the baffle hides from ``i`` (the other face's
     stack, which lies in the water beside a thin baffle) are not walls to it. Fluid against a body:
-    :func:`body_collisions`. Serial, hence deterministic. Returns the number of collisions.
+    :func:`body_collisions`; a body against the walls: :func:`body_wall_collisions`. Serial, hence
+    deterministic. Returns the number of collisions.
     """
     d2 = distance * distance
     has_cut = np.isfinite(cut_x)
     hits = 0
     for i in range(kind.size):
-        if kind[i] == WALL:
+        if kind[i] != FLUID:
             continue
         for k in range(ptr[i], ptr[i + 1]):
             j = idx[k]
@@ -381,5 +382,53 @@ def body_collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution, rig
             rigid[2] -= impulse * inv_mass * nx
             rigid[3] -= impulse * inv_mass * ny
             rigid[4] -= impulse * q_cross_n * inv_inertia
+            hits += 1
+    return hits
+
+
+@njit
+def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigid, cut_x, cut_top):
+    """The collision model between a rigid body and the walls, after the body's projection.
+
+    A body particle ``j`` (rigid velocity ``u_j = T + omega e_z x q_j``, ``q_j = r_j - c``; ``rigid`` as in
+    :func:`body_collisions`) closer than ``distance`` to a wall particle ``w`` and approaching it,
+    ``v_n = u_j . n < 0`` with ``n = r_jw / |r_jw|``, takes the impulse of a rigid contact with an
+    immovable wall,
+
+    .. math::
+        J = -(1 + e) v_n \Big/ \left(\frac{1}{M} + \frac{(q_j \times n)^2}{I}\right), \quad
+        T \mathrel{+}= \frac{J}{M} n, \quad \omega \mathrel{+}= \frac{J (q_j \times n)}{I},
+
+    which leaves that contact separating at ``-e v_n``. Applied particle by particle before the
+    projection, as for water, the bounce of the particles touching the wall was averaged with the
+    rest of the body: a block falling flat on the floor kept 60 % of its approach. Contacts are taken
+    one after another (serial, deterministic); updates ``rigid`` in place; returns the number.
+    """
+    d2 = distance * distance
+    cx, cy, inv_mass, inv_inertia = rigid[0], rigid[1], 1.0 / rigid[5], 1.0 / rigid[6]
+    has_cut = np.isfinite(cut_x)
+    hits = 0
+    for j in range(kind.size):
+        if kind[j] != BODY:
+            continue
+        for k in range(ptr[j], ptr[j + 1]):
+            wall = idx[k]
+            if kind[wall] != WALL:
+                continue
+            if has_cut and _baffle_blocks(np.int64(j), wall, x, y, side, cut_x, cut_top):
+                continue
+            nx, ny, close = _contact_normal(j, wall, x, y, d2)
+            if not close:
+                continue
+            qx = x[j] - cx
+            qy = y[j] - cy
+            vn = (rigid[2] - rigid[4] * qy) * nx + (rigid[3] + rigid[4] * qx) * ny
+            if vn >= 0.0:
+                continue
+            q_cross_n = qx * ny - qy * nx
+            impulse = -(1.0 + restitution) * vn / (inv_mass + q_cross_n * q_cross_n * inv_inertia)
+            rigid[2] += impulse * inv_mass * nx
+            rigid[3] += impulse * inv_mass * ny
+            rigid[4] += impulse * q_cross_n * inv_inertia
             hits += 1
     return hits

@@ -26,7 +26,7 @@ from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, 
                        wall_face_points)
 from .linsolve import make_solver
 from .neighbours import bin_particles, find_neighbours
-from .operators import (body_collisions, collisions, divergence, interpolate, kernel_sum, pair_quantities,
+from .operators import (body_collisions, body_wall_collisions, collisions, divergence, interpolate, kernel_sum, pair_quantities,
                         pressure_acceleration, reflect_wall_velocity, touches_mobile, viscous_predictor)
 from .particles import BODY, FLUID, WALL
 from .probes import Probes
@@ -241,6 +241,8 @@ class Simulation:
                 state = self.body.contact_state()
                 n_collisions += body_collisions(ptr, idx, pa.kind, pa.mass, pa.x, pa.y, pa.u, pa.v, contact,
                                                 num["collision_restitution"], state)
+                n_collisions += body_wall_collisions(ptr, idx, pa.kind, pa.side, pa.x, pa.y, contact,
+                                                     num["collision_restitution"], state, *self.cut)
                 self.body.set_velocity(state)
             pa.u[self.body_mask], pa.v[self.body_mask] = self.body.particle_velocities()
         interior = self.fluid & ~surface

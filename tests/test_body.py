@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from solver import load_scene, run
-from solver.operators import body_collisions
+from solver.operators import body_collisions, body_wall_collisions
 from solver.particles import BODY, FLUID
 from solver.simulation import Simulation
 
@@ -83,6 +83,64 @@ def test_body_collision_is_a_rigid_contact():
     assert u[:5].tolist() == [0.0] * 5  # the body's particles take their velocity from the rigid state
 
 
+def test_body_wall_collision_is_a_rigid_contact():
+    """The tip of a falling, turning body on a wall particle: after the impulse the contact separates at
+    -e times its approach, and the angular momentum about the contact point is unchanged (the wall's
+    impulse acts there)."""
+    from solver.particles import WALL
+
+    d0, e = 0.01, 0.2
+    bx = np.array([-2.0, -1.0, 0.0, 1.0, 2.0]) * d0 + 0.3
+    x = np.append(bx, bx[-1])
+    y = np.append(np.full(5, 0.2), 0.2 - 0.6 * d0)  # the wall particle under the tip
+    kind = np.array([BODY] * 5 + [WALL], np.int8)
+    side = np.zeros(6, np.int8)
+    ptr = np.array([0, 0, 0, 0, 0, 1, 1])  # the tip's only neighbour is the wall particle
+    idx = np.array([5])
+    qx, qy = bx - 0.3, np.zeros(5)
+    M, I = 10.0, float(np.sum(2.0 * (qx**2 + qy**2)))
+    rigid = np.array([0.3, 0.2, 0.01, -0.2, -1.5, M, I])
+
+    def tip_normal_velocity(state):
+        return state[3] + state[4] * qx[4]  # n points from the wall particle straight up
+
+    def momentum_about_contact(state):
+        rx, ry = state[0] - x[5], state[1] - y[5]
+        return M * (rx * state[3] - ry * state[2]) + I * state[4]
+
+    vn0, L0 = tip_normal_velocity(rigid), momentum_about_contact(rigid)
+    assert vn0 < 0
+    hits = body_wall_collisions(ptr, idx, kind, side, x, y, 0.75 * d0, e, rigid, np.nan, np.nan)
+    assert hits == 1
+    assert tip_normal_velocity(rigid) == pytest.approx(-e * vn0, rel=1e-12)
+    assert momentum_about_contact(rigid) == pytest.approx(L0, rel=1e-12)
+
+
+def test_block_falling_flat_on_the_floor_bounces():
+    """Scene C's 26 x 3 block falling flat at 0.5 m/s, its bottom row 0.7 d0 above the floor's dummies:
+    after the body-wall collisions no bottom particle approaches the floor and the block rises. (Applied
+    to the particles before the rigid projection, the block kept 60 % of its approach.)"""
+    from solver.neighbours import find_neighbours
+    from solver.particles import WALL
+
+    d0, e = 0.01, 0.2
+    fx, fy = np.meshgrid((np.arange(-10, 40) + 0.5) * d0, -(np.arange(4) + 0.5) * d0)
+    bx, by = np.meshgrid((np.arange(26) + 2.5) * d0, (np.arange(3) + 0.2) * d0)
+    x, y = np.concatenate([fx.ravel(), bx.ravel()]), np.concatenate([fy.ravel(), by.ravel()])
+    kind = np.r_[np.full(fx.size, WALL), np.full(bx.size, BODY)].astype(np.int8)
+    body = kind == BODY
+    mass = np.full(x.size, 1.25 * 1000 * d0**2)
+    ptr, idx = find_neighbours(x, y, 3.6 * d0, np.array([-0.2, 0.5, -0.1, 0.2]))
+    cx, cy = x[body].mean(), y[body].mean()
+    qx, qy = x[body] - cx, y[body] - cy
+    rigid = np.array([cx, cy, 0.0, -0.5, 0.0, mass[body].sum(), float(np.sum(mass[body] * (qx**2 + qy**2)))])
+    hits = body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan)
+    assert hits > 0
+    bottom = qy < qy.min() + 1e-12
+    assert np.all(rigid[3] + rigid[4] * qx[bottom] >= -1e-12)
+    assert rigid[3] > 0.0
+
+
 def _first_steps(density_ratio, ppe_body_density, steps=10):
     """Vertical velocity of a scene C body (d0 = 0.01, starting half immersed) over its first steps."""
     scene = load_scene(SCENES / "C_floating_body.yaml", ["numerics.d0=0.01", f"body.density_ratio={density_ratio}",
@@ -141,3 +199,19 @@ def test_heavy_body_sinks_and_rests_on_the_bottom():
     rest = ds.sel(time=slice(1.0, None))
     assert float(rest.body_y.max() - rest.body_y.min()) < 0.005, "the body does not stay on the bottom"
     assert float(lowest_particle(rest, 0.01, 0.16, 0.08).max()) < 0.015, "the body is not on the bottom"
+
+
+def test_body_snaps_to_the_lattice_and_down_on_a_tie():
+    """Scene C's body (0.26 x 0.03 m, centre on the surface at 0.3 m): at d0 = 0.005 (6 rows) it sits
+    half immersed; at d0 = 0.01 (3 rows) the lattice allows 0.295 or 0.305 m and the tie goes down
+    (two thirds immersed), whatever the round-off; at 0.02 it is 2 rows, 0.04 m high, half immersed."""
+    from solver.geometry import body_lattice
+
+    body = {"width": 0.26, "height": 0.03, "center": [0.3, 0.3]}
+    for d0, centre, height in [(0.005, 0.3, 0.03), (0.01, 0.295, 0.03), (0.02, 0.3, 0.04)]:
+        _, y, (_, _, y0, y1) = body_lattice(body, d0)
+        assert (y0 + y1) / 2 == pytest.approx(centre, abs=1e-12) and y1 - y0 == pytest.approx(height, abs=1e-12)
+        assert np.allclose(np.round(y / d0 - 0.5), y / d0 - 0.5)  # on the water lattice
+    for nudge in (-1e-13, 1e-13):
+        _, _, (_, _, y0, y1) = body_lattice(dict(body, center=[0.3, 0.3 + nudge]), 0.01)
+        assert (y0 + y1) / 2 == pytest.approx(0.295, abs=1e-12)

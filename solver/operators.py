@@ -396,8 +396,8 @@ def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigi
     immovable wall,
 
     .. math::
-        J = -(1 + e) v_n \Big/ \left(\frac{1}{M} + \frac{(q_j \times n)^2}{I}\right), \quad
-        T \mathrel{+}= \frac{J}{M} n, \quad \omega \mathrel{+}= \frac{J (q_j \times n)}{I},
+        J = -(1 + e) v_n \\Big/ \\left(\\frac{1}{M} + \\frac{(q_j \\times n)^2}{I}\\right), \\quad
+        T \\mathrel{+}= \\frac{J}{M} n, \\quad \\omega \\mathrel{+}= \\frac{J (q_j \\times n)}{I},
 
     which leaves that contact separating at ``-e v_n``. Applied particle by particle before the
     projection, as for water, the bounce of the particles touching the wall was averaged with the

@@ -155,6 +155,16 @@ def _check_physics(scene, base_dir):
             refuse("baffle.thickness", baffle["thickness"], f"thinner than one particle spacing (numerics.d0 = {d0})")
         if baffle["height"] >= height:
             refuse("baffle.height", baffle["height"], f"reaches the tank roof ({height} m)")
+        from .geometry import baffle_faces, dummy_layers
+
+        left, right, _ = baffle_faces(baffle, d0)
+        columns = round((right - left) / d0)
+        if columns % 2:  # the mid-plane would run through a column, which both faces' stacks would then own
+            refuse("baffle.thickness", baffle["thickness"], f"covers {columns} lattice columns at baffle.x = "
+                   f"{baffle['x']} and numerics.d0 = {d0}; it must cover an even number (move it or change it)")
+        if columns > 2 * dummy_layers(scene):
+            refuse("baffle.thickness", baffle["thickness"], f"covers {columns} lattice columns, more than the two "
+                   f"faces' {dummy_layers(scene)} dummy columns each fill (numerics.d0 = {d0})")
 
     body = scene["body"]
     if body is not None:
@@ -165,6 +175,9 @@ def _check_physics(scene, base_dir):
         if yc - h2 > fluid["fill_depth"]:
             refuse("body.center", body["center"], f"the body is outside the water (its bottom is above the "
                                                   f"fill depth {fluid['fill_depth']} m)")
+        if body["width"] < 1.5 * d0 or body["height"] < 1.5 * d0:
+            refuse("body", [body["width"], body["height"]], f"needs at least two particles across and up "
+                                                            f"(numerics.d0 = {d0}) to turn")
         if baffle is not None and (abs(xc - baffle["x"]) < w2 + baffle["thickness"] / 2
                                    and yc - h2 < baffle["height"]):
             refuse("body.center", body["center"], "the body overlaps the baffle")

@@ -27,6 +27,16 @@ class Excitation:
             data = read_motion_csv(spec["file"])
             self._spline = CubicSpline(data[:, 0], data[:, 1], bc_type="natural", extrapolate=False)
             self._t_range = (data[0, 0], data[-1, 0])
+        self.max_acceleration = self._max_acceleration()
+
+    def _max_acceleration(self):
+        """The largest ``|X''|`` (m s-2): ``|A| w^2``; for a CSV the cubic spline's, at its knots, where a
+        natural cubic spline's second derivative (piecewise linear) takes its extremes."""
+        if self.kind in ("sine", "one_minus_cos"):
+            return abs(self.amplitude) * self.omega**2
+        if self.kind == "csv":
+            return float(np.max(np.abs(self._spline(self._spline.x, 2))))
+        return 0.0
 
     def displacement(self, t):
         """``X(t)`` (m)."""

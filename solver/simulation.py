@@ -133,7 +133,7 @@ class Simulation:
         pa = self.particles
         speed = np.sqrt(pa.u[self.mobile] ** 2 + pa.v[self.mobile] ** 2)
         umax = float(speed.max()) if speed.size else 0.0
-        g_max = math.hypot(self.gravity, abs(self.excitation.amplitude) * self.excitation.omega**2)
+        g_max = math.hypot(self.gravity, self.excitation.max_acceleration)
         dt = num["dt_max"]
         if umax > 0:
             dt = min(dt, num["cfl"] * self.h / umax)

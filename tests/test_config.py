@@ -2,6 +2,7 @@
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 import yaml
 
@@ -139,3 +140,34 @@ def test_readme_documents_every_scene_key():
 
     missing = [k for k in keys(load_schema()["properties"]) if f"`{k}`" not in readme]
     assert not missing, f"README's scene reference lacks {missing}"
+
+
+def test_baffle_over_an_odd_number_of_columns():
+    raw = yaml.safe_load(open(SCENES / "D_baffle.yaml"))
+    raw["baffle"] = {"x": 0.305, "height": 0.15, "thickness": 0.03}
+    refused(raw, "baffle.thickness", "3 lattice columns", "even number")
+
+
+def test_baffle_thicker_than_its_dummy_stacks():
+    raw = yaml.safe_load(open(SCENES / "D_baffle.yaml"))
+    raw["baffle"] = {"x": 0.3, "height": 0.15, "thickness": 0.1}
+    refused(raw, "baffle.thickness", "10 lattice columns", "dummy columns")
+
+
+def test_body_of_one_particle_across():
+    raw = yaml.safe_load(open(SCENES / "C_floating_body.yaml"))
+    refused(raw, "body", "two particles", overrides=["numerics.d0=0.025"])
+
+
+def test_csv_excitation_limits_the_time_step_by_its_acceleration(tmp_path):
+    """A tank motion read from a CSV (a sampled A sin wt) has the acceleration bound of the formula, so
+    the time step's force limit sees it (it saw none: amplitude and omega are 0 for a CSV)."""
+    from solver.excitation import Excitation
+
+    t = np.linspace(0.0, 2.0, 2001)
+    path = tmp_path / "motion.csv"
+    np.savetxt(path, np.c_[t, 0.01 * np.sin(7.4 * t)], delimiter=",", header="time_s,x_m", comments="")
+    csv = Excitation({"type": "csv", "file": str(path), "amplitude": 0.0, "omega": 0.0})
+    sine = Excitation({"type": "sine", "amplitude": 0.01, "omega": 7.4})
+    assert csv.max_acceleration == pytest.approx(sine.max_acceleration, rel=1e-2)  # natural spline ends
+    assert sine.max_acceleration == pytest.approx(0.01 * 7.4**2)

@@ -11,7 +11,8 @@
 - Elevation at a gauge ``x_g``: the fluid completeness ``c(y) = sum_fluid V W`` is sampled on the
   vertical line ``x = x_g`` every ``d0 / 4``; the elevation is the highest ``y`` where ``c`` falls
   through 0.5 (linear interpolation), measured from the tank bottom; 0 when the gauge is dry.
-  Gauges should stand at least ``3 h`` from a side wall (the wall is not water).
+  Gauges should stand at least ``3 h`` from a side wall (the wall is not water); a floating body over
+  a gauge is not water either, so the gauge reads the water's surface under it.
 - Beside a baffle a probe sees only its own side (the rule of :func:`solver.operators.hidden_by_baffle`).
 """
 import numpy as np

@@ -64,7 +64,7 @@ class Recorder:
     def snapshot(self):
         pa = self.sim.particles
         self.snapshots.append((self.sim.t, pa.x.copy(), pa.y.copy(), pa.u.copy(), pa.v.copy(), pa.p.copy(),
-                               self.sim.rho0 * self.sim.density_ratio.copy()))
+                               self.sim.summation_density()))
 
     def dataset(self, status, reason, wall_time):
         sim, scene = self.sim, self.sim.scene
@@ -107,7 +107,7 @@ class Recorder:
             for n, (name, units, long_name) in enumerate([
                     ("x", "m", "particle x"), ("y", "m", "particle y"), ("u", "m s-1", "particle velocity x"),
                     ("v", "m s-1", "particle velocity y"), ("p", "Pa", "particle pressure"),
-                    ("rho", "kg m-3", "particle summation density")], start=1):
+                    ("rho", "kg m-3", "particle summation density at the snapshot's positions")], start=1):
                 ds[f"particle_{name}"] = (("snapshot", "particle"), np.array([s[n] for s in self.snapshots]),
                                           {"units": units, "long_name": long_name})
         ds.attrs.update(base_attributes(scene, f"ISPH sloshing run: {scene['name']}"))

@@ -283,6 +283,14 @@ class Simulation:
         self._tick("rest", clock)
         return self.last
 
+    def summation_density(self):
+        """``rho0 sigma_i / sigma_0`` at the particles' current positions (kg m-3). A step's own density
+        is that of the positions it starts from; this is the one after its move, for snapshots."""
+        pa = self.particles
+        ptr, idx = find_neighbours(pa.x, pa.y, self.radius, self.box)
+        wij = pair_quantities(ptr, idx, pa.x, pa.y, self.h, self.eta2, pa.kind, pa.side, *self.cut)[0]
+        return self.rho0 * kernel_sum(ptr, wij) / self.sigma0
+
     def pressure_roles(self, ptr, idx, surface):
         """Each particle's role in the PPE and its right-hand side type (:mod:`solver.ppe`).
 

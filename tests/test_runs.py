@@ -144,3 +144,17 @@ def test_particle_inside_the_body_stops_the_run(monkeypatch):
 
     ds = tripped(monkeypatch, change=into_body, name="C_floating_body")
     assert ds.attrs["status"] == "diverged" and "into the body" in ds.attrs["status_reason"]
+
+
+def test_snapshot_density_belongs_to_its_positions():
+    """A snapshot's rho is the summation density of the positions it shows (it was the density of the
+    positions the last step started from)."""
+    from solver.simulation import Simulation
+
+    scene = load_scene(SCENES / "A_high_fill.yaml", ["numerics.d0=0.02", "end_time=0.05",
+                                                     "output.snapshot_times=[0.05]"])
+    ds = run(scene)
+    sim = Simulation(scene)
+    sim.particles.x[:] = ds.particle_x.values[-1]
+    sim.particles.y[:] = ds.particle_y.values[-1]
+    np.testing.assert_allclose(ds.particle_rho.values[-1], sim.summation_density(), rtol=0, atol=1e-9)

@@ -238,3 +238,24 @@ def test_claims_do_not_read_a_diverged_run_as_a_result():
     assert not ok and "does not dive by 10 s" in measured and "reaches the bottom at 1.99 s" in measured
     measured, ok, _ = claims.claim7(complete, config)
     assert ok and "beta 1.25: 0.302 m" in measured
+
+
+def test_c1_c2_claims_do_not_read_a_diverged_run_as_a_result():
+    """Scene A with C2 at d0 = 0.005 diverged at 0.253 s: its P2 peak over 0.25 s is no peak of the run, so
+    claims 1 and 3 are not measurable there (claim 3 had called it reproduced)."""
+    import importlib
+    claims = importlib.import_module("claims")
+    t = np.round(np.arange(0, 10.001, 0.01), 2)
+    elevation = np.array([[0.30 + 0.1 * np.sin(t), np.where(t <= 0.25, 0.30, np.nan)]])
+    scene = xr.Dataset(
+        {"elevation": (("gauge", "wall_pressure", "time"), elevation),
+         "pressure": (("pressure_probe", "wall_pressure", "time"), 1000.0 + 0 * elevation),
+         "time_reached": ("wall_pressure", [10.0, 0.253]), "status": ("wall_pressure", ["completed", "diverged"])},
+        coords={"time": t, "wall_pressure": ["neumann", "dirichlet"], "gauge": ["P2"], "pressure_probe": ["P1"],
+                "d0": 0.005},
+        attrs={"scene_name": "A", "sweep_dimensions": "wall_pressure", "scene": "{}"})
+    config = {"select": {"bc": "neumann", "beta": 0.52}, "metrics": {"smoothing_window": 0.1},
+              "output": {"sample_interval": 0.01}}
+    for claim in (claims.claim1, claims.claim3):
+        with pytest.raises(claims.Unmeasurable, match=r"the C2 run diverged at 0\.253 s"):
+            claim({"A": scene}, config)

@@ -84,10 +84,18 @@ def stopped_note(ds, p):
     return "" if status(ds, p) == "completed" else f" (the run {status(ds, p)} at {reached(ds, p):.3g} s)"
 
 
+def require_completed(ds, p, what):
+    """A claim compares whole runs: one that stopped early is no result for it."""
+    if status(ds, p) != "completed":
+        raise Unmeasurable(f"the {what} run {status(ds, p)} at {reached(ds, p):.3g} s")
+
+
 def claim1(d, config):
     (a,) = need(d, "A")
     w, dt = config["metrics"]["smoothing_window"], config["output"]["sample_interval"]
     c1, c2 = point(a, config, "neumann"), point(a, config, "dirichlet")
+    require_completed(a, c1, "C1")
+    require_completed(a, c2, "C2")
     r1, r2 = (roughness(series(a, "P1", p, 2 * w), w, dt) for p in (c1, c2))
     k1, k2 = (float(series(a, "P1", p, 2 * w).max()) for p in (c1, c2))
     ok = r2 > r1 and k2 < k1
@@ -114,6 +122,8 @@ def claim2(d, config):
 
 def claim3(d, config):
     (a,) = need(d, "A")
+    for bc, name in (("neumann", "C1"), ("dirichlet", "C2")):
+        require_completed(a, point(a, config, bc), name)
     k1, k2 = (float(series(a, "P2", point(a, config, bc)).max()) for bc in ("neumann", "dirichlet"))
     return f"peak P2 elevation C1 {k1:.4g} m, C2 {k2:.4g} m", k2 < k1, "reproduced if C2's peak is lower"
 

@@ -300,6 +300,17 @@ def _contact_normal(i, j, x, y, d2):
 
 
 @njit
+def _wall_contact(i, j, kind, side, x, y, d2, cut_x, cut_top):
+    """``(n_x, n_y, True)`` when ``j`` is a wall particle closer than ``sqrt(d2)`` to ``i`` that the baffle
+    does not hide from it (``cut_x`` NaN without a baffle); ``(0, 0, False)`` otherwise."""
+    if kind[j] != WALL:
+        return 0.0, 0.0, False
+    if np.isfinite(cut_x) and _baffle_blocks(np.int64(i), j, x, y, side, cut_x, cut_top):
+        return 0.0, 0.0, False
+    return _contact_normal(i, j, x, y, d2)
+
+
+@njit
 def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, cut_top):
     """Koshizuka's collision model (Koshizuka & Oka 1996; Lee et al. 2011) against the walls.
 
@@ -312,18 +323,12 @@ def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, c
     deterministic. Returns the number of collisions.
     """
     d2 = distance * distance
-    has_cut = np.isfinite(cut_x)
     hits = 0
     for i in range(kind.size):
         if kind[i] != FLUID:
             continue
         for k in range(ptr[i], ptr[i + 1]):
-            j = idx[k]
-            if kind[j] != WALL:
-                continue
-            if has_cut and _baffle_blocks(np.int64(i), j, x, y, side, cut_x, cut_top):
-                continue
-            nx, ny, close = _contact_normal(i, j, x, y, d2)
+            nx, ny, close = _wall_contact(i, idx[k], kind, side, x, y, d2, cut_x, cut_top)
             if not close:
                 continue
             vn = u[i] * nx + v[i] * ny
@@ -406,18 +411,12 @@ def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigi
     """
     d2 = distance * distance
     cx, cy, inv_mass, inv_inertia = rigid[0], rigid[1], 1.0 / rigid[5], 1.0 / rigid[6]
-    has_cut = np.isfinite(cut_x)
     hits = 0
     for j in range(kind.size):
         if kind[j] != BODY:
             continue
         for k in range(ptr[j], ptr[j + 1]):
-            wall = idx[k]
-            if kind[wall] != WALL:
-                continue
-            if has_cut and _baffle_blocks(np.int64(j), wall, x, y, side, cut_x, cut_top):
-                continue
-            nx, ny, close = _contact_normal(j, wall, x, y, d2)
+            nx, ny, close = _wall_contact(j, idx[k], kind, side, x, y, d2, cut_x, cut_top)
             if not close:
                 continue
             qx = x[j] - cx

@@ -218,11 +218,8 @@ def claim7(d, config):
     betas = sorted(float(b) for b in c["density_ratio"].values)
     if len(betas) < 2:
         raise Unmeasurable("fewer than two density ratios")
-    for b in betas:
-        p = point(c, config, beta=b)
-        if status(c, p) != "completed":
-            raise Unmeasurable(f"the beta {b:g} run {status(c, p)} at {reached(c, p):.3g} s, so the mean elevations "
-                               f"would cover different times")
+    for b in betas:  # the means must cover the same times
+        require_completed(c, point(c, config, beta=b), f"beta {b:g}")
     means = [float(series(c, "P4", point(c, config, beta=b)).mean()) for b in betas]
     text = ", ".join(f"beta {b:g}: {m:.5g} m" for b, m in zip(betas, means))
     return (f"mean P4 elevation over 0-{end_time(c):g} s: {text}", bool(np.all(np.diff(means) > 0)),

@@ -311,7 +311,7 @@ def _wall_contact(i, j, kind, side, x, y, d2, cut_x, cut_top):
 
 
 @njit
-def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, cut_top):
+def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, cut_top, max_sweeps=16):
     """Koshizuka's collision model (Koshizuka & Oka 1996; Lee et al. 2011) against the walls.
 
     A fluid particle ``i`` closer than ``distance`` to a wall particle ``j`` and approaching it
@@ -319,24 +319,41 @@ def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, c
     (walls do not move). Free-surface particles carry p = 0 and so feel no pressure from a wall:
     without this they would pass through. Dummies the baffle hides from ``i`` (the other face's
     stack, which lies in the water beside a thin baffle) are not walls to it. Fluid against a body:
-    :func:`body_collisions`; a body against the walls: :func:`body_wall_collisions`. Serial, hence
-    deterministic. Returns the number of collisions.
+    :func:`body_collisions`; a body against the walls: :func:`body_wall_collisions`.
+
+    A particle touching several dummies (in a corner, or in the gap between two dummy columns) has its
+    contacts resolved together: after the first sweep (with restitution) further sweeps remove, with
+    e = 0, any approach that a later contact's correction brought back to an earlier one, until no
+    contact approaches (Gauss-Seidel projection onto the cone ``u . n_k >= 0``); after ``max_sweeps``
+    a particle whose last sweep still corrected a contact is stopped. One sweep alone let a particle pressed into a corner
+    slide between the dummy columns through the floor. Serial, hence deterministic. Returns the
+    number of corrections.
     """
     d2 = distance * distance
     hits = 0
     for i in range(kind.size):
         if kind[i] != FLUID:
             continue
-        for k in range(ptr[i], ptr[i + 1]):
-            nx, ny, close = _wall_contact(i, idx[k], kind, side, x, y, d2, cut_x, cut_top)
-            if not close:
-                continue
-            vn = u[i] * nx + v[i] * ny
-            if vn >= 0.0:
-                continue
-            u[i] -= (1.0 + restitution) * vn * nx
-            v[i] -= (1.0 + restitution) * vn * ny
-            hits += 1
+        approaching = True
+        for sweep in range(max_sweeps):
+            e = restitution if sweep == 0 else 0.0
+            approaching = False
+            for k in range(ptr[i], ptr[i + 1]):
+                nx, ny, close = _wall_contact(i, idx[k], kind, side, x, y, d2, cut_x, cut_top)
+                if not close:
+                    continue
+                vn = u[i] * nx + v[i] * ny
+                if vn >= 0.0:
+                    continue
+                u[i] -= (1.0 + e) * vn * nx
+                v[i] -= (1.0 + e) * vn * ny
+                hits += 1
+                approaching = True
+            if not approaching:
+                break
+        if approaching:
+            u[i] = 0.0
+            v[i] = 0.0
     return hits
 
 

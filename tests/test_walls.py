@@ -104,3 +104,36 @@ def test_c2_pins_the_kernel_deficient_dummy_layer(wall_pressure):
     else:
         assert role[layer[3]] == ppe.EXCLUDED
         assert abs(row_sum) < 1e-12
+
+
+def test_collisions_leave_no_contact_approaching_in_a_corner():
+    """Water pressed into a corner of the dummy lattice (C2 draws it there at 7 g) touches several
+    dummies at once. After the collisions no contact may still approach, or the particle slides between
+    two dummy columns through the wall: scene A with C2 at d0 = 0.005 lost a corner particle through
+    the floor at 0.253 s when each contact was corrected once, in neighbour order."""
+    from solver.operators import collisions
+
+    d0 = 0.01
+    layers = 4
+    wx, wy = np.meshgrid((np.arange(-layers, 6) + 0.5) * d0, (np.arange(-layers, 6) + 0.5) * d0)
+    wall = (wx < 0) | (wy < 0)
+    rng = np.random.default_rng(7)
+    n = 400
+    fx, fy = rng.uniform(-0.1, 1.0, n) * d0, rng.uniform(-0.1, 1.0, n) * d0  # each its own test
+    speed = rng.uniform(0.1, 1.0, n)
+    angle = rng.uniform(np.pi, 1.5 * np.pi, n)  # heading into the corner
+    stopped = 0
+    for i in range(n):
+        x = np.r_[fx[i], wx[wall]]
+        y = np.r_[fy[i], wy[wall]]
+        kind = np.r_[FLUID, np.full(int(wall.sum()), WALL)].astype(np.int8)
+        u, v = np.zeros(x.size), np.zeros(x.size)
+        u[0], v[0] = speed[i] * np.cos(angle[i]), speed[i] * np.sin(angle[i])
+        ptr, idx = find_neighbours(x, y, 3.6 * d0, np.array([-0.1, 0.1, -0.1, 0.1]))
+        collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, u, v, 0.75 * d0, 0.2, np.nan, np.nan)
+        r = np.hypot(x[0] - x[1:], y[0] - y[1:])
+        touching = r < 0.75 * d0
+        vn = (u[0] * (x[0] - x[1:]) + v[0] * (y[0] - y[1:]))[touching] / r[touching]
+        assert np.all(vn >= -1e-12 * speed[i]), (i, fx[i] / d0, fy[i] / d0, vn.min())
+        stopped += u[0] == 0.0 and v[0] == 0.0
+    assert stopped < n  # the cone is not empty: most particles keep a tangential or outward motion

@@ -409,7 +409,7 @@ def body_collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution, rig
 
 
 @njit
-def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigid, cut_x, cut_top):
+def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigid, cut_x, cut_top, max_sweeps=16):
     """The collision model between a rigid body and the walls, after the body's projection.
 
     A body particle ``j`` (rigid velocity ``u_j = T + omega e_z x q_j``, ``q_j = r_j - c``; ``rigid`` as in
@@ -423,28 +423,42 @@ def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigi
 
     which leaves that contact separating at ``-e v_n``. Applied particle by particle before the
     projection, as for water, the bounce of the particles touching the wall was averaged with the
-    rest of the body: a block falling flat on the floor kept 60 % of its approach. Contacts are taken
-    one after another (serial, deterministic); updates ``rigid`` in place; returns the number.
+    rest of the body: a block falling flat on the floor kept 60 % of its approach. The contacts are
+    resolved together, as in :func:`collisions`: a first sweep with restitution, then sweeps with
+    e = 0 (sequential impulses) until no contact approaches; after ``max_sweeps`` a body whose last
+    sweep still corrected a contact is stopped. Serial, deterministic; updates ``rigid`` in place;
+    returns the number of corrections.
     """
     d2 = distance * distance
     cx, cy, inv_mass, inv_inertia = rigid[0], rigid[1], 1.0 / rigid[5], 1.0 / rigid[6]
     hits = 0
-    for j in range(kind.size):
-        if kind[j] != BODY:
-            continue
-        for k in range(ptr[j], ptr[j + 1]):
-            nx, ny, close = _wall_contact(j, idx[k], kind, side, x, y, d2, cut_x, cut_top)
-            if not close:
+    approaching = False
+    for sweep in range(max_sweeps):
+        e = restitution if sweep == 0 else 0.0
+        approaching = False
+        for j in range(kind.size):
+            if kind[j] != BODY:
                 continue
-            qx = x[j] - cx
-            qy = y[j] - cy
-            vn = (rigid[2] - rigid[4] * qy) * nx + (rigid[3] + rigid[4] * qx) * ny
-            if vn >= 0.0:
-                continue
-            q_cross_n = qx * ny - qy * nx
-            impulse = -(1.0 + restitution) * vn / (inv_mass + q_cross_n * q_cross_n * inv_inertia)
-            rigid[2] += impulse * inv_mass * nx
-            rigid[3] += impulse * inv_mass * ny
-            rigid[4] += impulse * q_cross_n * inv_inertia
-            hits += 1
+            for k in range(ptr[j], ptr[j + 1]):
+                nx, ny, close = _wall_contact(j, idx[k], kind, side, x, y, d2, cut_x, cut_top)
+                if not close:
+                    continue
+                qx = x[j] - cx
+                qy = y[j] - cy
+                vn = (rigid[2] - rigid[4] * qy) * nx + (rigid[3] + rigid[4] * qx) * ny
+                if vn >= 0.0:
+                    continue
+                q_cross_n = qx * ny - qy * nx
+                impulse = -(1.0 + e) * vn / (inv_mass + q_cross_n * q_cross_n * inv_inertia)
+                rigid[2] += impulse * inv_mass * nx
+                rigid[3] += impulse * inv_mass * ny
+                rigid[4] += impulse * q_cross_n * inv_inertia
+                hits += 1
+                approaching = True
+        if not approaching:
+            break
+    if approaching:
+        rigid[2] = 0.0
+        rigid[3] = 0.0
+        rigid[4] = 0.0
     return hits

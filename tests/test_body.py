@@ -215,3 +215,43 @@ def test_body_snaps_to_the_lattice_and_down_on_a_tie():
     for nudge in (-1e-13, 1e-13):
         _, _, (_, _, y0, y1) = body_lattice(dict(body, center=[0.3, 0.3 + nudge]), 0.01)
         assert (y0 + y1) / 2 == pytest.approx(0.295, abs=1e-12)
+
+
+def test_body_in_a_corner_leaves_no_contact_approaching():
+    """A tilted block driven into a corner of the dummy lattice touches both walls at once; after the
+    body-wall collisions no contact may still approach (each contact's impulse, taken one after another,
+    can bring back an approach another contact had removed)."""
+    from solver.neighbours import find_neighbours
+    from solver.particles import WALL
+
+    d0, e = 0.01, 0.2
+    wx, wy = np.meshgrid((np.arange(-4, 12) + 0.5) * d0, (np.arange(-4, 12) + 0.5) * d0)
+    wall = (wx < 0) | (wy < 0)
+    rng = np.random.default_rng(3)
+    for trial in range(40):
+        angle = rng.uniform(0.05, 0.6)
+        qx, qy = np.meshgrid((np.arange(6) - 2.5) * d0, (np.arange(3) - 1.0) * d0)
+        c, s = np.cos(angle), np.sin(angle)
+        bx, by = c * qx.ravel() - s * qy.ravel(), s * qx.ravel() + c * qy.ravel()
+        shift_x = -bx.min() + rng.uniform(-0.6, -0.25) * d0 + 0.5 * d0  # lowest-left particles
+        shift_y = -by.min() + rng.uniform(-0.6, -0.25) * d0 + 0.5 * d0  # within 0.75 d0 of the dummies
+        x = np.r_[wx[wall], bx + shift_x]
+        y = np.r_[wy[wall], by + shift_y]
+        kind = np.r_[np.full(int(wall.sum()), WALL), np.full(bx.size, BODY)].astype(np.int8)
+        body = kind == BODY
+        mass = np.full(x.size, 1.25 * 1000 * d0**2)
+        ptr, idx = find_neighbours(x, y, 3.6 * d0, np.array([-0.1, 0.2, -0.1, 0.2]))
+        cx, cy = x[body].mean(), y[body].mean()
+        inertia = float(np.sum(mass[body] * ((x[body] - cx) ** 2 + (y[body] - cy) ** 2)))
+        speed, heading = rng.uniform(0.1, 1.0), rng.uniform(np.pi, 1.5 * np.pi)
+        rigid = np.array([cx, cy, speed * np.cos(heading), speed * np.sin(heading), rng.uniform(-20, 20),
+                          mass[body].sum(), inertia])
+        body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan)
+        for j in np.flatnonzero(body):
+            dx, dy = x[j] - x[~body], y[j] - y[~body]
+            r = np.hypot(dx, dy)
+            near = r < 0.75 * d0
+            uj = rigid[2] - rigid[4] * (y[j] - cy)
+            vj = rigid[3] + rigid[4] * (x[j] - cx)
+            vn = (uj * dx[near] + vj * dy[near]) / r[near]
+            assert np.all(vn >= -1e-12), (trial, j, vn.min())

@@ -188,19 +188,23 @@ BU_WINDOWS = {"P1": (0.0, 4.5 * BU_SCALE), "P2": (0.0, BU_END * BU_SCALE)}  # P1
 def buchner_run():
     """The paper's C1 wall at d0 = 0.01 (H / d0 = 60), amg_pcg (the same 1e-9 tolerance, to halve the cost).
 
-    benchmarks/buchner_arrival.py prints the same for the exact wall condition and other definitions.
+    One smoother block, so that the run has the same bits on any thread count: the arrivals are not
+    robust to round-off (with two blocks the same run puts P2's arrival at t sqrt(g/H) = 5.979, +21 %,
+    because a later spike sets the 50 % level). benchmarks/buchner_arrival.py prints the same for the
+    exact wall condition and other definitions.
     """
     scene = load_scene(SCENES / "dambreak_buchner.yaml",
                        ["numerics.d0=0.01", f"end_time={BU_END * BU_SCALE:.4f}", "output.snapshot_times=[]",
-                        "numerics.linear_solver=amg_pcg"])
+                        "numerics.linear_solver=amg_pcg", "numerics.amg_smoother_blocks=1"])
     ds = run(scene)
     assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
     return ds
 
 
-# Measured at d0 = 0.01, t sqrt(g/H) against the experiment's 2.599 / 4.925 (P1 / P2): C1 2.871 / 4.611
-# (+10.5, -6.4 %); exact wall 2.847 / 4.643 (+9.5, -5.7 %).
-BU_LATE = ("with C1 the water reaches P1 late: t sqrt(g/H) = 2.871 against 2.599 (+10.5 %) at d0 = 0.01 (the exact "
+# Measured at d0 = 0.01 (one smoother block), t sqrt(g/H) against the experiment's 2.599 / 4.925 (P1 / P2):
+# C1 2.877 / 4.775 (+10.7, -3.0 %); before commit ebcff48 2.871 / 4.611; exact wall (before ebcff48) 2.847 /
+# 4.643 (+9.5, -5.7 %).
+BU_LATE = ("with C1 the water reaches P1 late: t sqrt(g/H) = 2.877 against 2.599 (+10.7 %) at d0 = 0.01 (the exact "
            "wall condition: +9.5 %); after the impact the simulated P1 pressure is about half the experiment's "
            "until t sqrt(g/H) = 4.5")
 

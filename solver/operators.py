@@ -325,16 +325,16 @@ def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, c
     contacts resolved together: after the first sweep (with restitution) further sweeps remove, with
     e = 0, any approach that a later contact's correction brought back to an earlier one, until no
     contact approaches (Gauss-Seidel projection onto the cone ``u . n_k >= 0``); after ``max_sweeps``
-    a particle whose last sweep still corrected a contact is stopped. One sweep alone let a particle pressed into a corner
-    slide between the dummy columns through the floor. Serial, hence deterministic. Returns the
-    number of corrections.
+    a particle whose last sweep still corrected a contact is stopped. One sweep alone let a particle
+    pressed into a corner slide between the dummy columns through the floor. Serial, hence
+    deterministic. Returns the number of corrections.
     """
     d2 = distance * distance
     hits = 0
     for i in range(kind.size):
         if kind[i] != FLUID:
             continue
-        approaching = True
+        approaching = False
         for sweep in range(max_sweeps):
             e = restitution if sweep == 0 else 0.0
             approaching = False

@@ -96,8 +96,9 @@ def claim1(d, config):
     c1, c2 = point(a, config, "neumann"), point(a, config, "dirichlet")
     require_completed(a, c1, "C1")
     require_completed(a, c2, "C2")
-    r1, r2 = (roughness(series(a, "P1", p, 2 * w), w, dt) for p in (c1, c2))
-    k1, k2 = (float(series(a, "P1", p, 2 * w).max()) for p in (c1, c2))
+    s1, s2 = (series(a, "P1", p, 2 * w) for p in (c1, c2))
+    r1, r2 = (roughness(s, w, dt) for s in (s1, s2))
+    k1, k2 = (float(s.max()) for s in (s1, s2))
     ok = r2 > r1 and k2 < k1
     return (f"P1 roughness C1 {r1:.3g}, C2 {r2:.3g}; P1 peak C1 {k1:.4g} Pa, C2 {k2:.4g} Pa (d0 = {c1['d0']:g} m, "
             f"t >= {2 * w:g} s)", ok, "roughness = rms(p - moving average over smoothing_window) / max|p|; "

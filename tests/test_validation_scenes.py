@@ -9,7 +9,7 @@ Resolutions: Koshizuka & Oka at d0 = L / 15 = 9.73 mm (450 water particles; the 
 exact multiple of d0, so the simulated column has the experiment's width and height); Lobovsky H300
 at d0 = 0.01 m (1800 water particles, 30 layers in the 0.3 m column; at 0.02 m sensors 1 and 3
 are 30 % and 21 % late, at 0.01 m 13 % and 6 % with the paper's C1 wall, 5 % and 0 % with the exact
-wall condition). Dry pressure probes read 0 (probes.dry_below): before that cut sensor 4 read the C1
+wall condition) and, C1 only, at the study's finest d0 = 0.005 m (7200 water particles; 5 % and 2 %). Dry pressure probes read 0 (probes.dry_below): before that cut sensor 4 read the C1
 dummies' pressure and "arrived" with the impact at the wall's foot. Buchner at d0 = 0.01 m (7200 water
 particles, 60 layers in the 0.6 m column; at 0.02 m P1 is 12.5 % late and P2's run-up hump peaks at a
 fifth of the experiment's).
@@ -139,10 +139,11 @@ def test_lobovsky_run_survives_the_impact(lobovsky_run):
 
 
 # Measured at d0 = 0.01, t sqrt(g/H) against the experiment's 2.43 / 2.56 / 2.90 (sensors 1 / 3 / 4):
-# C1 2.76 / 2.72 / 2.93 (+13.3, +6.2, +0.9 %); exact wall 2.56 / 2.56 / 2.94 (+5.4, 0.0, +1.4 %).
-LATE = ("with C1 the front reaches the wall late: sensor 1 arrival measured at t sqrt(g/H) = 2.76 against 2.43 "
-        "(+13 %) at d0 = 0.01 (3.17 at d0 = 0.02); with the exact wall condition dp/dn = rho g . n instead of "
-        "C1's dp/dn = 0 the same run arrives at 2.56 (+5.4 %)")
+# C1 2.757 / 2.723 / 2.925 (+13.3, +6.2, +0.7 %); exact wall 2.564 / 2.564 / 3.142 (+5.4, 0.0, +8.2 %;
+# sensor 4 was 2.94 before commit ebcff48 changed the wall collisions).
+LATE = ("with C1 the front reaches the wall late at d0 = 0.01: sensor 1 arrival measured at t sqrt(g/H) = 2.76 "
+        "against 2.43 (+13 %; 3.17 at d0 = 0.02, 2.565 at 0.005, see the finest-d0 test); with the exact wall "
+        "condition dp/dn = rho g . n instead of C1's dp/dn = 0 the same run arrives at 2.56 (+5.4 %)")
 
 
 @pytest.mark.slow
@@ -160,6 +161,36 @@ def test_lobovsky_peak_arrival_within_10_percent(lobovsky_run, sensor, request):
     assert ds.attrs["time_reached"] >= LOB_WINDOW[1] * (1 - 1e-9), (
         f"run stopped at t sqrt(g/H) = {reached:.2f} < {LOB_WINDOW[1] / LOB_SCALE:.1f} "
         f"({ds.attrs['status_reason']}); {sensor} arrival cannot be judged")
+    assert np.isfinite(t_sim), f"no pressure at {sensor}"
+    assert abs(t_sim / t_exp - 1) <= LOB_TOL, (
+        f"{sensor}: arrival t sqrt(g/H) sim {t_sim / LOB_SCALE:.3f}, exp {t_exp / LOB_SCALE:.3f}")
+
+
+@pytest.fixture(scope="module")
+def lobovsky_fine_run():
+    """The paper's C1 wall at the study's finest d0 = 0.005 (60 layers in the column).
+
+    amg_pcg at the same 1e-9 tolerance: about 210 s here against about 1,500 s with jacobi_pcg. One
+    smoother block, so that the run has the same bits on any thread count.
+    """
+    scene = load_scene(SCENES / "dambreak_lobovsky.yaml",
+                       ["numerics.d0=0.005", f"end_time={4.0 * LOB_SCALE:.4f}", "output.snapshot_times=[]",
+                        "numerics.linear_solver=amg_pcg", "numerics.amg_smoother_blocks=1"])
+    ds = run(scene)
+    assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
+    return ds
+
+
+# Measured at d0 = 0.005 (amg_pcg, one block): 2.565 / 2.602 / 2.745 (+5.4, +1.5, -5.5 %); with
+# jacobi_pcg 2.572 / 2.652 / 2.890 (+5.7, +3.5, -0.5 %). Sensor 1 with C1: +30 % at d0 = 0.02, +13 % at
+# 0.01, +5.4 % at 0.005, so the late arrival at 0.01 is a resolution error that refinement removes.
+@pytest.mark.slow
+@pytest.mark.parametrize("sensor", ["sensor1", "sensor3", "sensor4"])
+def test_lobovsky_peak_arrival_within_10_percent_at_finest_d0(lobovsky_fine_run, sensor):
+    ds = lobovsky_fine_run
+    ref = load_reference(f"lobovsky_{sensor}")
+    t_exp = arrival_time(ref.time_s, ref.value, LOB_THRESHOLD, LOB_WINDOW)
+    t_sim = peak_arrival(ds, sensor, LOB_THRESHOLD, LOB_WINDOW)
     assert np.isfinite(t_sim), f"no pressure at {sensor}"
     assert abs(t_sim / t_exp - 1) <= LOB_TOL, (
         f"{sensor}: arrival t sqrt(g/H) sim {t_sim / LOB_SCALE:.3f}, exp {t_exp / LOB_SCALE:.3f}")

@@ -152,6 +152,10 @@ def test_lobovsky_peak_arrival_within_10_percent(lobovsky_run, sensor, request):
     wall, ds = lobovsky_run
     if wall == "C1" and sensor == "sensor1":
         request.applymarker(pytest.mark.xfail(strict=True, reason=LATE))
+    _assert_lobovsky_arrival(ds, sensor)
+
+
+def _assert_lobovsky_arrival(ds, sensor):
     ref = load_reference(f"lobovsky_{sensor}")
     t_exp = arrival_time(ref.time_s, ref.value, LOB_THRESHOLD, LOB_WINDOW)
     t_sim = peak_arrival(ds, sensor, LOB_THRESHOLD, LOB_WINDOW)
@@ -166,6 +170,17 @@ def test_lobovsky_peak_arrival_within_10_percent(lobovsky_run, sensor, request):
         f"{sensor}: arrival t sqrt(g/H) sim {t_sim / LOB_SCALE:.3f}, exp {t_exp / LOB_SCALE:.3f}")
 
 
+def _amg_run(scene_file, d0, end_time):
+    """A completed run of a dam-break scene with amg_pcg (the paper's 1e-9 tolerance, a fraction of
+    jacobi_pcg's cost) and one smoother block, so that it has the same bits on any thread count."""
+    scene = load_scene(SCENES / scene_file,
+                       [f"numerics.d0={d0}", f"end_time={end_time:.4f}", "output.snapshot_times=[]",
+                        "numerics.linear_solver=amg_pcg", "numerics.amg_smoother_blocks=1"])
+    ds = run(scene)
+    assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
+    return ds
+
+
 @pytest.fixture(scope="module")
 def lobovsky_fine_run():
     """The paper's C1 wall at the study's finest d0 = 0.005 (60 layers in the column).
@@ -173,12 +188,7 @@ def lobovsky_fine_run():
     amg_pcg at the same 1e-9 tolerance: about 210 s here against about 1,500 s with jacobi_pcg. One
     smoother block, so that the run has the same bits on any thread count.
     """
-    scene = load_scene(SCENES / "dambreak_lobovsky.yaml",
-                       ["numerics.d0=0.005", f"end_time={4.0 * LOB_SCALE:.4f}", "output.snapshot_times=[]",
-                        "numerics.linear_solver=amg_pcg", "numerics.amg_smoother_blocks=1"])
-    ds = run(scene)
-    assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
-    return ds
+    return _amg_run("dambreak_lobovsky.yaml", 0.005, 4.0 * LOB_SCALE)
 
 
 # Measured at d0 = 0.005 (amg_pcg, one block): 2.565 / 2.602 / 2.745 (+5.4, +1.5, -5.5 %); with
@@ -187,13 +197,7 @@ def lobovsky_fine_run():
 @pytest.mark.slow
 @pytest.mark.parametrize("sensor", ["sensor1", "sensor3", "sensor4"])
 def test_lobovsky_peak_arrival_within_10_percent_at_finest_d0(lobovsky_fine_run, sensor):
-    ds = lobovsky_fine_run
-    ref = load_reference(f"lobovsky_{sensor}")
-    t_exp = arrival_time(ref.time_s, ref.value, LOB_THRESHOLD, LOB_WINDOW)
-    t_sim = peak_arrival(ds, sensor, LOB_THRESHOLD, LOB_WINDOW)
-    assert np.isfinite(t_sim), f"no pressure at {sensor}"
-    assert abs(t_sim / t_exp - 1) <= LOB_TOL, (
-        f"{sensor}: arrival t sqrt(g/H) sim {t_sim / LOB_SCALE:.3f}, exp {t_exp / LOB_SCALE:.3f}")
+    _assert_lobovsky_arrival(lobovsky_fine_run, sensor)
 
 
 @pytest.mark.slow
@@ -224,12 +228,7 @@ def buchner_run():
     because a later spike sets the 50 % level). benchmarks/buchner_arrival.py prints the same for the
     exact wall condition and other definitions.
     """
-    scene = load_scene(SCENES / "dambreak_buchner.yaml",
-                       ["numerics.d0=0.01", f"end_time={BU_END * BU_SCALE:.4f}", "output.snapshot_times=[]",
-                        "numerics.linear_solver=amg_pcg", "numerics.amg_smoother_blocks=1"])
-    ds = run(scene)
-    assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
-    return ds
+    return _amg_run("dambreak_buchner.yaml", 0.01, BU_END * BU_SCALE)
 
 
 # Measured at d0 = 0.01 (one smoother block), t sqrt(g/H) against the experiment's 2.599 / 4.925 (P1 / P2):

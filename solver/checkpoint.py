@@ -3,9 +3,12 @@
 A checkpoint holds the particle arrays, the time and step count, the rigid body, the timers and
 everything recorded so far, together with the resolved scene it belongs to. Resuming from it
 replays the very same steps as an uninterrupted run (every kernel is deterministic), so the result
-matches it to the last bit. A checkpoint of another scene (say, the same file after an edit) is
-never used: it is removed with a warning and the run starts afresh.
+matches it to the last bit. A checkpoint of another scene (say, the same file after an edit) or of
+other solver code (any change to a file of the package since it was written) is never used: it is
+removed with a warning and the run starts afresh, so that no run mixes two versions of the solver.
 """
+import functools
+import hashlib
 import os
 import pickle
 import tempfile
@@ -21,11 +24,24 @@ def scene_key(scene):
     return yaml.safe_dump(scene, sort_keys=True)
 
 
+@functools.lru_cache(maxsize=1)
+def code_key():
+    """SHA-256 of the solver package's source and schema (``*.py``, ``*.yaml``: path and content), as
+    this process loaded it. The study's ``solver_fingerprint`` (workflow/scripts/study.py, which must
+    not import the package) is its first 16 digits, so that a run file's rerun trigger and its
+    checkpoint agree on what counts as other solver code."""
+    package = Path(__file__).resolve().parent
+    digest = hashlib.sha256()
+    for path in sorted(p for p in package.rglob("*") if p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts):
+        digest.update(path.relative_to(package).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
 def save(path, sim, rec, wall_time):
     """Write the state of ``sim`` and ``rec`` to ``path`` through a temporary file and a rename."""
     pa = sim.particles
     state = {
-        "format": FORMAT, "scene": scene_key(sim.scene), "wall_time": wall_time,
+        "format": FORMAT, "scene": scene_key(sim.scene), "code": code_key(), "wall_time": wall_time,
         "t": sim.t, "n_steps": sim.n_steps, "tank_work": sim.tank_work, "energy0": sim.energy0, "timers": dict(sim.timers), "last": dict(sim.last),
         "particles": {k: getattr(pa, k).copy() for k in ("x", "y", "u", "v", "p")},
         "body": None if sim.body is None else {k: getattr(sim.body, k) for k in
@@ -54,6 +70,10 @@ def restore(path, sim, rec):
         state = pickle.load(f)
     if state.get("format") != FORMAT or state["scene"] != scene_key(sim.scene):
         warnings.warn(f"checkpoint {path} belongs to another scene or format: removed, starting afresh")
+        path.unlink()
+        return None
+    if state.get("code") != code_key():
+        warnings.warn(f"checkpoint {path} was written by other solver code: removed, starting afresh")
         path.unlink()
         return None
     for k, v in state["particles"].items():

@@ -39,6 +39,20 @@ def test_checkpoint_of_another_scene_is_not_used(tmp_path, uninterrupted):
     xr.testing.assert_equal(fresh.pressure, uninterrupted.pressure)
 
 
+def test_checkpoint_of_other_solver_code_is_not_used(tmp_path, uninterrupted, monkeypatch):
+    """A run killed before a change to the solver and resumed after it would mix two versions."""
+    import solver.checkpoint
+
+    checkpoint = tmp_path / "run.checkpoint"
+    scene = load_scene(SCENES / "C_floating_body.yaml", OVERRIDES)
+    run(scene, checkpoint=checkpoint, max_steps=50)
+    monkeypatch.setattr(solver.checkpoint, "code_key", lambda: "the solver after an edit")
+    with pytest.warns(UserWarning, match="other solver code"):
+        fresh = run(scene, checkpoint=checkpoint)
+    xr.testing.assert_equal(fresh.pressure, uninterrupted.pressure)
+    assert fresh.attrs["time_reached"] == uninterrupted.attrs["time_reached"]
+
+
 def test_same_result_with_one_and_two_threads(uninterrupted):
     before = numba.get_num_threads()
     try:

@@ -259,3 +259,10 @@ def test_c1_c2_claims_do_not_read_a_diverged_run_as_a_result():
     for claim in (claims.claim1, claims.claim3):
         with pytest.raises(claims.Unmeasurable, match=r"the C2 run diverged at 0\.253 s"):
             claim({"A": scene}, config)
+
+
+def test_checkpoints_and_rerun_trigger_agree_on_the_solver_version():
+    """A run that Snakemake would rerun after a solver change must not resume its old checkpoint either."""
+    from solver.checkpoint import code_key
+
+    assert study.solver_fingerprint() == code_key()[:16]

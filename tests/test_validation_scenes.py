@@ -233,9 +233,10 @@ def buchner_run():
 
 # Measured at d0 = 0.01 (one smoother block), t sqrt(g/H) against the experiment's 2.599 / 4.925 (P1 / P2):
 # C1 2.877 / 4.775 (+10.7, -3.0 %); before commit ebcff48 2.871 / 4.611; exact wall (before ebcff48) 2.847 /
-# 4.643 (+9.5, -5.7 %).
+# 4.643 (+9.5, -5.7 %). At d0 = 0.005 (benchmarks/buchner_arrival.py, 6,910 s) C1 3.129 / 4.462 (+20.4, -9.4 %).
 BU_LATE = ("with C1 the water reaches P1 late: t sqrt(g/H) = 2.877 against 2.599 (+10.7 %) at d0 = 0.01 (the exact "
-           "wall condition: +9.5 %); after the impact the simulated P1 pressure is about half the experiment's "
+           "wall condition: +9.5 %), 3.129 (+20.4 %) at d0 = 0.005, where a first spike of twice the experiment's "
+           "peak lifts the 50 % level; after the impact the simulated P1 pressure is about half the experiment's "
            "until t sqrt(g/H) = 4.5")
 
 

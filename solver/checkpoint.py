@@ -24,17 +24,25 @@ def scene_key(scene):
     return yaml.safe_dump(scene, sort_keys=True)
 
 
-@functools.lru_cache(maxsize=1)
-def code_key():
-    """SHA-256 of the solver package's source and schema (``*.py``, ``*.yaml``: path and content), as
-    this process loaded it. The study's ``solver_fingerprint`` (workflow/scripts/study.py, which must
-    not import the package) is its first 16 digits, so that a run file's rerun trigger and its
-    checkpoint agree on what counts as other solver code."""
-    package = Path(__file__).resolve().parent
+def source_hash(package):
+    """SHA-256 (hex) of a package's source and schema files (``*.py``, ``*.yaml``: path and content).
+
+    The study's ``solver_fingerprint`` (workflow/scripts/study.py) is its first 16 digits: it loads this
+    module by path, without importing the package, so that a run file's rerun trigger and its
+    checkpoint agree on what counts as other solver code. This module needs only the standard library
+    and PyYAML.
+    """
     digest = hashlib.sha256()
-    for path in sorted(p for p in package.rglob("*") if p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts):
+    for path in sorted(p for p in Path(package).rglob("*") if p.suffix in (".py", ".yaml")
+                       and "__pycache__" not in p.parts):
         digest.update(path.relative_to(package).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
     return digest.hexdigest()
+
+
+@functools.lru_cache(maxsize=1)
+def code_key():
+    """:func:`source_hash` of the solver package as this process loaded it."""
+    return source_hash(Path(__file__).resolve().parent)
 
 
 def save(path, sim, rec, wall_time):

@@ -9,10 +9,11 @@ Resolutions: Koshizuka & Oka at d0 = L / 15 = 9.73 mm (450 water particles; the 
 exact multiple of d0, so the simulated column has the experiment's width and height); Lobovsky H300
 at d0 = 0.01 m (1800 water particles, 30 layers in the 0.3 m column; at 0.02 m sensors 1 and 3
 are 30 % and 21 % late, at 0.01 m 13 % and 6 % with the paper's C1 wall, 5 % and 0 % with the exact
-wall condition) and, C1 only, at the study's finest d0 = 0.005 m (7200 water particles; 5 % and 2 %). Dry pressure probes read 0 (probes.dry_below): before that cut sensor 4 read the C1
-dummies' pressure and "arrived" with the impact at the wall's foot. Buchner at d0 = 0.01 m (7200 water
-particles, 60 layers in the 0.6 m column; at 0.02 m P1 is 12.5 % late and P2's run-up hump peaks at a
-fifth of the experiment's).
+wall condition) and, C1 only, at the study's finest d0 = 0.005 m (7200 water particles; 5 % and 2 %).
+Dry pressure probes read 0 (probes.dry_below): before that cut sensor 4 read the C1 dummies' pressure
+and "arrived" with the impact at the wall's foot. Buchner at d0 = 0.01 m (7200 water particles, 60
+layers in the 0.6 m column; at 0.02 m P1 is 12.5 % late and P2's run-up hump peaks at a fifth of the
+experiment's).
 """
 from pathlib import Path
 

@@ -49,18 +49,19 @@ class StudyConfigError(ValueError):
 
 
 def solver_fingerprint(package=REPO / "solver"):
-    """Short hash of the solver package's source and schema (``*.py``, ``*.yaml``, path and content).
+    """Short hash of the solver package's source and schema: the first 16 digits of
+    ``solver.checkpoint.source_hash``, which checkpoints also record.
 
     The simulate rules take it as a parameter, so Snakemake's params rerun trigger reruns every run
-    after a change to the solver; a run file itself records the git commit it was made with.
+    after a change to the solver; a run file itself records the git commit it was made with. The
+    module is loaded by path: importing the package (numba) would slow every DAG build by seconds.
     """
-    import hashlib
+    import importlib.util
 
-    digest = hashlib.sha256()
-    for path in sorted(p for p in Path(package).rglob("*") if p.suffix in (".py", ".yaml")
-                       and "__pycache__" not in p.parts):
-        digest.update(path.relative_to(package).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
-    return digest.hexdigest()[:16]
+    spec = importlib.util.spec_from_file_location("_solver_checkpoint", REPO / "solver" / "checkpoint.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.source_hash(Path(package))[:16]
 
 
 def fmt(value):

@@ -20,7 +20,9 @@ scenes:
   E: {end_time: 0.4, snapshot_times: [0.2, 0.4]}
   hydrostatic: {end_time: 0.3}
 
-stability:                     # two cheap variants so that CI runs the stability rules
-  d0: 0.02
+stability:                     # two cheap variants so that CI runs the stability rules, and B_C1 cut to
+  d0: 0.02                     # the smoke's B (the study's B at the stability d0): it reads that run
   end_time: 0.3
-  run_variants: [alpha0, cfl1]
+  run_variants: [alpha0, cfl1, B_C1]
+  variants:
+    B_C1: {end_time: 0.5}

@@ -128,6 +128,17 @@ def test_a_snapshot_at_a_sample_time_is_one_output_time():
     assert np.all(np.diff(ds.time.values) > 0) and ds.time.size == 6 and ds.snapshot_time.size == 1
 
 
+def test_snapshots_at_sample_times_leave_the_run_unchanged():
+    """The study's stability variants reuse a study run that differs only by such snapshots
+    (workflow/scripts/study.py, same_simulation): the time steps and every recorded value are the same."""
+    scene = E_TINY + ["output.sample_interval=0.01"]
+    plain = run(load_scene(SCENES / "E_free_sloshing.yaml", scene + ["output.snapshot_times=[]"]))
+    snapped = run(load_scene(SCENES / "E_free_sloshing.yaml", scene + ["output.snapshot_times=[0.02, 0.04]"]))
+    assert snapped.snapshot_time.size == 2
+    for name in ["time", "step_time", "dt", "pressure", "elevation", "pcg_iterations", "fluid_volume"]:
+        xr.testing.assert_identical(snapped[name], plain[name])
+
+
 def test_stop_on_an_output_time_resumes_without_losing_it(tmp_path):
     """max_steps ending exactly on a sample and snapshot time (dt = dt_max = 1e-3 s, 20 steps = 0.02 s)."""
     scene = load_scene(SCENES / "E_free_sloshing.yaml", E_TINY + ["output.snapshot_times=[0.02]"])

@@ -44,9 +44,11 @@ def test_dry_run_lists_exactly_the_declared_variants(files):
     declared = config["stability"]["run_variants"]
     assert declared, "the config runs no stability variant"
     variants = stability_jobs(*files)
-    assert sorted(variants) == sorted(declared)
-    assert len(variants) == len(set(variants))
     table = study.stability_runs(study.run_table(config))
+    own = [v for v, shared in zip(table["variant"], table["same_as"]) if shared is None]
+    assert sorted(variants) == sorted(own)  # a variant repeating a study run reads that run's file
+    assert len(own) < len(declared)  # config: the 85 s B pair; smoke: B_C1
+    assert len(variants) == len(set(variants))
     assert list(table["variant"]) == declared
     assert all(table.index == [f"stability/{v}" for v in declared])
 
@@ -133,9 +135,13 @@ def check_stability_outputs(results, config):
     assert md.count("\n| ") >= len(variants) + 1 and "First warning sign" in md
     for ext in ("png", "pdf"):
         assert (results / "figures" / f"stability.{ext}").stat().st_size > 1000
+    shared = study.run_table(config)["same_as"]
     for v in variants:
+        own = shared[f"{study.STABILITY}/{v}"]
         for suffix in (".nc", ".log", ".benchmark.tsv"):
-            assert (results / "stability" / f"{v}{suffix}").is_file(), (v, suffix)
+            path = results / "runs" / f"{own}{suffix}" if own else results / "stability" / f"{v}{suffix}"
+            assert path.is_file(), (v, suffix)
+        assert (results / "stability" / f"{v}.nc").exists() == (own is None), v
 
 
 def test_smoke_stability_rules_end_to_end(tmp_path):

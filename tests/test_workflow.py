@@ -78,6 +78,27 @@ def test_dry_run_lists_exactly_the_applicable_runs():
         assert ("/beta~" in run) == (scene in BODY_SCENES), run
 
 
+def test_a_variant_repeating_a_study_run_is_not_simulated_twice():
+    """The stability study's 85 s B pair is the study's scene B at d0 = 0.01: it reads those two runs
+    (the dry runs of tests/test_stability_study.py check that the DAG simulates neither)."""
+    config = study.validate_config(study.load_config(CONFIG))
+    assert study.run_table(config)["same_as"].dropna().to_dict() == {
+        "stability/B_C1": "scene~B/bc~neumann/d0~0.01", "stability/B_C2": "scene~B/bc~dirichlet/d0~0.01"}
+    config["sweep"]["d0"] = [0.005]  # no study run at the stability d0: every variant is its own run
+    assert study.run_table(config)["same_as"].isna().all()
+
+
+def test_same_simulation_needs_the_same_time_steps():
+    base = study.validate_config(study.load_config(CONFIG))
+    variant = study.resolve_scene(base, "B", {}, "B_C1")
+    twin = study.resolve_scene(base, "B", {"bc": "neumann", "d0": 0.01})
+    assert twin["output"]["snapshot_times"] and study.same_simulation(variant, twin)
+    off_grid = {**twin, "output": {**twin["output"], "snapshot_times": [0.505]}}  # a step would land on it
+    assert not study.same_simulation(variant, off_grid)
+    other = {**twin, "numerics": {**twin["numerics"], "alpha": 0.2}}
+    assert not study.same_simulation(variant, other)
+
+
 def test_dry_run_with_the_slurm_profile():
     out = snakemake("-n", "--forceall", "--nolock", "--profile", "profiles/slurm")
     assert out.returncode == 0, out.stdout + out.stderr

@@ -70,8 +70,15 @@ def run_scene(wildcards):
 # ---- the stability study -----------------------------------------------------------------------
 
 
+def shared_run(variant):
+    """The study run this variant repeats exactly (study.link_shared_variants), else None."""
+    return STABILITY.loc[f"{study.STABILITY}/{variant}", "same_as"]
+
+
 def stability_file(variant, ext=".nc"):
-    return f"{R}/stability/{variant}{ext}"
+    """A variant's own file, or the study run's it repeats (that simulation is not run twice)."""
+    shared = shared_run(variant)
+    return run_file(shared, ext) if shared else f"{R}/stability/{variant}{ext}"
 
 
 def variant_scene(wildcards):

@@ -1,5 +1,6 @@
 # The stability study: one run per variant of config stability.run_variants (a base scene + solver
-# overrides, see workflow/scripts/study.py), a table of status, errors, energy and first warning sign,
+# overrides, see workflow/scripts/study.py; a variant that repeats a study run exactly reads that run's
+# file instead, see study.link_shared_variants), a table of status, errors, energy and first warning sign,
 # and a figure of time reached and histories.
 
 
@@ -32,6 +33,7 @@ rule stability_table:
         md=f"{R}/tables/stability.md",
     params:
         variants=VARIANTS,
+        shared={v: shared_run(v) for v in VARIANTS if shared_run(v)},
     log:
         f"{R}/tables/stability.log",
     script:

@@ -23,8 +23,10 @@ def main(smk):
             row = S.run_metrics(ds.load(), scene, stab["warning"])
         job = pd.read_csv(bench, sep="\t")["s"].iloc[-1]
         overrides = ", ".join(f"{k}={v}" for k, v in (spec.get("set") or {}).items())
+        shared = smk.params.shared.get(variant)
         rows.append({"variant": variant, "scene": spec["scene"], **row, "job_wall_time_s": float(job),
-                     "description": (spec.get("description") or "") + (f" [{overrides}]" if overrides else "")})
+                     "description": (spec.get("description") or "") + (f" [{overrides}]" if overrides else "")
+                     + (f" (the study's run {shared})" if shared else "")})
     frame = pd.DataFrame(rows, columns=S.COLUMNS)
     w = stab["warning"]
     notes = [

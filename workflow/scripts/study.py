@@ -174,13 +174,14 @@ def resolve_scene(config, name, params, variant=None):
 
 
 def run_table(config, check_scenes=True):
-    """One row per simulation: index run id; columns scene, role, bc, d0, beta, solver, variant (None if n/a).
+    """One row per simulation: index run id; columns scene, role, bc, d0, beta, solver, variant (None if
+    n/a) and same_as (the study run a stability variant repeats, see ``link_shared_variants``).
 
     The study's runs first, then the stability variants (role ``stability``, see ``stability_rows``).
     """
     from solver import SceneError, load_scene
 
-    rows = []
+    rows, resolved = [], {}
     known = sorted(config["scenes"])
     for name in config["run_scenes"]:
         if name not in config["scenes"]:
@@ -206,22 +207,22 @@ def run_table(config, check_scenes=True):
             combos = [{**c, axis: v} for c in combos for v in config["sweep"][axis]]
         for params in combos:
             if check_scenes:
-                resolve_scene(config, name, params)
+                resolved[run_id(name, params)] = resolve_scene(config, name, params)
             rows.append({"run": run_id(name, params), "scene": name, "role": entry["role"],
                          **{axis: params.get(axis) for axis in AXIS_ORDER}, "variant": None})
-    rows += stability_rows(config, check_scenes)
+    rows += stability_rows(config, check_scenes, resolved)
     table = pd.DataFrame(rows, columns=["run", "scene", "role", *AXIS_ORDER, "variant"]).set_index("run", drop=False)
     table = table.astype(object).where(table.notna(), None)
     if table.index.has_duplicates:
         dup = table.index[table.index.duplicated()][0]
         raise StudyConfigError(f"config: the sweep lists a run twice ({dup}); remove duplicate values")
-    return table
+    return link_shared_variants(config, table, resolved)
 
 
 STABILITY = "stability"
 
 
-def stability_rows(config, check_scenes=True):
+def stability_rows(config, check_scenes=True, resolved=None):
     """Rows of the stability variants named in ``stability.run_variants`` (run id ``stability/<variant>``)."""
     stab = config.get("stability") or {}
     variants = stab.get("variants") or {}
@@ -240,10 +241,48 @@ def stability_rows(config, check_scenes=True):
             raise StudyConfigError(f"config: stability.variants.{variant}: scene file "
                                    f"{config['scenes'][scene]['file']!r} does not exist")
         if check_scenes:
-            resolve_scene(config, scene, {}, variant)
+            scene_dict = resolve_scene(config, scene, {}, variant)
+            if resolved is not None:
+                resolved[f"{STABILITY}/{variant}"] = scene_dict
         rows.append({"run": f"{STABILITY}/{variant}", "scene": scene, "role": STABILITY,
                      **{axis: None for axis in AXIS_ORDER}, "d0": float(stab["d0"]), "variant": variant})
     return rows
+
+
+def same_simulation(a, b):
+    """Whether two resolved scenes are one simulation: equal but for the snapshot times, with the same
+    output times (the step lands on each, so equal output times mean the same time steps, bit for bit)."""
+    from solver.runner import output_times
+
+    def physics(scene):
+        return {**scene, "output": {k: v for k, v in scene["output"].items() if k != "snapshot_times"}}
+
+    return physics(a) == physics(b) and list(output_times(a)[1]) == list(output_times(b)[1])
+
+
+def link_shared_variants(config, table, resolved=None):
+    """Fill column ``same_as``: the study run a stability variant repeats exactly, else None.
+
+    The paper's 85 s B pair is both a stability variant and the study's B runs at d0 = 0.01; such a
+    variant reads the study's run file (which may hold more snapshots) instead of simulating it again.
+    """
+    resolved = {} if resolved is None else resolved
+    main = main_runs(table)
+
+    def scene_of(run):
+        if run not in resolved:
+            row = table.loc[run]
+            resolved[run] = resolve_scene(config, row["scene"], run_params(main, run) if run in main.index else {},
+                                          row["variant"])
+        return resolved[run]
+
+    table["same_as"] = None
+    for run, row in stability_runs(table).iterrows():
+        for other in main.index[(main["scene"] == row["scene"]) & (main["d0"] == row["d0"])]:
+            if same_simulation(scene_of(run), scene_of(other)):
+                table.at[run, "same_as"] = other
+                break
+    return table
 
 
 def main_runs(table):

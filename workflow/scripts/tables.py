@@ -94,12 +94,25 @@ def error_vs_walltime(errors, outputs):
     d0s = sorted(errors["d0"].dropna().unique())
     markers = {"neumann": "o", "dirichlet": "s", "hydrostatic": "^"}
     for ax, ((scene, probe), group) in zip(axes.ravel(), panels):
+        # one grey line per wall condition (and density ratio) from the coarse run to the fine one
+        for _, path in group.groupby([group["bc"], group["beta"].fillna(-1.0)]):
+            path = path.sort_values("d0", ascending=False)
+            if len(path) > 1:
+                ax.plot(path["job_wall_time_s"], path["nrms"], color="0.75", lw=0.8, zorder=1)
         for _, r in group.iterrows():
             colour = f"C{d0s.index(r['d0']) if r['d0'] in d0s else 0}"
             face = colour if r["status"] == "completed" else "none"
             ax.scatter(r["job_wall_time_s"], r["nrms"], marker=markers.get(r["bc"], "x"), edgecolors=colour,
-                       facecolors=face)
-        ax.set_title(f"scene {scene}, {probe} (vs {group['reference'].iloc[0]})", fontsize=8)
+                       facecolors=face, zorder=2)
+        reference = group["reference"].iloc[0]
+        if reference == "finest run":
+            reference = group["reference_detail"].iloc[0].split(" [")[0]
+            reference = "finest " + ", ".join(p.replace("~", " = ") for p in reference.split("/")[1:]
+                                              if not p.startswith("d0~") and not p.startswith("beta~"))
+            reference = reference.replace("bc = neumann", "C1").replace("bc = dirichlet", "C2")
+            if group["beta"].notna().any():
+                reference += ", same beta"
+        ax.set_title(f"scene {scene}, {probe} (vs {reference})", fontsize=8)
         ax.set_xlabel("job wall time (s)")
         ax.set_ylabel("nrms error (1)")
         walls = group["job_wall_time_s"].to_numpy(float)
@@ -112,9 +125,12 @@ def error_vs_walltime(errors, outputs):
         ax.axis("off")
     if len(panels) == 0:
         axes[0, 0].text(0.5, 0.5, "no run with a finite error", ha="center", va="center")
-    handles = [plt.Line2D([], [], ls="", marker=m, color="k", label=study.BC_LABELS.get(b, b)) for b, m in markers.items()]
+    present = set(usable["bc"])
+    handles = [plt.Line2D([], [], ls="", marker=m, color="k", label=study.BC_LABELS.get(b, b))
+               for b, m in markers.items() if b in present]
     handles += [plt.Line2D([], [], ls="", marker="o", color=f"C{k}", label=f"d0 = {d:g} m") for k, d in enumerate(d0s)]
-    handles += [plt.Line2D([], [], ls="", marker="o", mfc="none", color="k", label="not completed")]
+    handles += [plt.Line2D([], [], ls="", marker="o", mfc="none", color="k", label="not completed"),
+                plt.Line2D([], [], color="0.75", lw=0.8, label="same settings, d0 refined")]
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=7, bbox_to_anchor=(0.5, -0.02))
     fig.tight_layout(rect=(0, 0.05, 1, 1))
     P.save(fig, outputs)

@@ -287,3 +287,20 @@ def test_checkpoints_and_rerun_trigger_agree_on_the_solver_version():
     from solver.checkpoint import code_key
 
     assert study.solver_fingerprint() == code_key()[:16]
+
+
+def test_cost_model_does_not_extrapolate_from_one_resolution():
+    """Runs of one d0 differ in particles by a few per cent across scenes: a power law through them
+    once predicted 1.7e9 CPU hours for the study; their median throughput is used instead."""
+    import pandas as pd
+    from predict_cost import throughput_model
+
+    one = pd.DataFrame({"n": [2824, 2900, 3010], "steps": [1e4, 1e4, 1e4], "wall": [126.0, 160.0, 120.0],
+                        "status": "completed"})
+    rate, model = throughput_model(one, 7e4)
+    assert rate(12944) == pytest.approx(2824e4 / 126.0) and "median" in model  # of 2.24, 1.81, 2.51e5
+    two = pd.DataFrame({"n": [2824, 9184], "steps": [1e4, 2e4], "wall": [126.0, 9184 * 2e4 / 1.2e5],
+                        "status": "completed"})
+    rate, model = throughput_model(two, 7e4)
+    assert rate(2824) == pytest.approx(2824e4 / 126.0) and rate(9184) == pytest.approx(1.2e5) and "fitted" in model
+    assert throughput_model(one.iloc[:0], 7e4)[0](1000) == 7e4

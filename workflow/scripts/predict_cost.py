@@ -3,8 +3,8 @@
 Model: a run costs particles x steps / throughput(particles) seconds on one thread, with
 particles counted exactly by the solver's geometry, steps = end_time x max(1 / dt_max, steps per
 simulated second measured at d0_m scaled by d0_m / d0), and throughput = a N^b fitted to the
-measured runs (particles x steps / solver wall time), or config cost.particle_steps_per_second when
-fewer than two measured resolutions are at hand.
+measured runs (particles x steps / solver wall time) when their particle counts span a factor of
+two, else their median throughput (config cost.particle_steps_per_second without any run).
 
 Snakemake: ``snakemake predict_cost --configfile config/smoke.yaml`` calibrates on the smoke runs and
 predicts config cost.predict_for (default config/config.yaml). Command line:
@@ -39,11 +39,23 @@ def measurements(paths):
     return pd.DataFrame(rows, columns=["scene", "d0", "n", "steps", "wall", "t", "status"])
 
 
+#: the particle counts a power-law fit needs: largest / smallest (one resolution spans only the
+#: scenes' differences, a few per cent, and a fit through them extrapolates wildly)
+MIN_SPREAD = 2.0
+
+
 def throughput_model(meas, default):
+    """``(rate(n), description)``: a N^b fitted over at least two resolutions, else one constant (the
+    measured median when there are runs, else ``default``)."""
     ok = meas[(meas["status"] == "completed") & (meas["wall"] > 0.5)] if len(meas) else meas
-    if len(ok) < 2 or ok["n"].nunique() < 2:
-        return (lambda n: default), f"constant {default:.3g} particle-steps/s (config cost)"
     rate = ok["n"] * ok["steps"] / ok["wall"]
+    if len(ok) == 0:
+        return (lambda n: default), f"constant {default:.3g} particle-steps/s (config cost)"
+    if ok["n"].max() < MIN_SPREAD * ok["n"].min():
+        median = float(rate.median())
+        return (lambda n: median), (f"constant {median:.3g} particle-steps/s, the median of {len(ok)} runs "
+                                    f"of {ok['n'].min():.0f}-{ok['n'].max():.0f} particles (too narrow a "
+                                    "range for a fit)")
     b, log_a = np.polyfit(np.log(ok["n"]), np.log(rate), 1)
     return (lambda n: float(np.exp(log_a) * n ** b)), (
         f"throughput = {np.exp(log_a):.3g} N^{b:.3f} particle-steps/s fitted to {len(ok)} runs")

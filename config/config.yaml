@@ -112,6 +112,10 @@ scenes:
     experiments:   # t = T sqrt(H/g), p = P rho g H with H = 0.6 m
       P1: {file: data/reference/buchner_2002_dambreak_P1_trixi.csv, label: Buchner 2002, time_scale: 0.24731, value_scale: 5886.0}
       P2: {file: data/reference/buchner_2002_dambreak_P2_trixi.csv, label: Buchner 2002, time_scale: 0.24731, value_scale: 5886.0}
+  tanker_braking:   # the README's example of your own tank ("Your own tank"); add it to run_scenes to run it
+    file: config/scenes/tanker_braking.yaml
+    axes: [bc, d0]
+    role: own
   dambreak_koshizuka:
     file: config/scenes/dambreak_koshizuka.yaml
     axes: [bc, d0]

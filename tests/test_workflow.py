@@ -7,6 +7,7 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 import yaml
@@ -292,7 +293,6 @@ def test_checkpoints_and_rerun_trigger_agree_on_the_solver_version():
 def test_cost_model_does_not_extrapolate_from_one_resolution():
     """Runs of one d0 differ in particles by a few per cent across scenes: a power law through them
     once predicted 1.7e9 CPU hours for the study; their median throughput is used instead."""
-    import pandas as pd
     from predict_cost import throughput_model
 
     one = pd.DataFrame({"n": [2824, 2900, 3010], "steps": [1e4, 1e4, 1e4], "wall": [126.0, 160.0, 120.0],
@@ -304,3 +304,24 @@ def test_cost_model_does_not_extrapolate_from_one_resolution():
     rate, model = throughput_model(two, 7e4)
     assert rate(2824) == pytest.approx(2824e4 / 126.0) and rate(9184) == pytest.approx(1.2e5) and "fitted" in model
     assert throughput_model(one.iloc[:0], 7e4)[0](1000) == 7e4
+
+
+def test_your_own_tank_in_the_study(tmp_path):
+    """The README's "Your own tank": the example scene (role own) added to run_scenes runs through the
+    DAG, gets its time-history figure and error rows, and its braking surge piles water at the front."""
+    results = tmp_path / "results"
+    own = tmp_path / "own.yaml"
+    own.write_text(yaml.safe_dump({"results_dir": str(results), "run_scenes": ["tanker_braking"],
+                                   "sweep": {"d0": [0.02, 0.015]}, "animate": [],
+                                   "stability": {"run_variants": []},
+                                   "scenes": {"tanker_braking": {"end_time": 0.9, "snapshot_times": []}}}))
+    out = snakemake("--configfile", str(CONFIG), str(own), "--cores", "2", "--nolock", timeout=900)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    assert (results / "figures" / "own_tanker_braking.png").stat().st_size > 10_000
+    errors = pd.read_csv(results / "tables" / "errors.csv")
+    assert set(errors["probe"]) == {"front_low", "front_high", "rear", "front"}
+    assert set(errors["reference"]) == {"self", "finest run"}
+    with xr.open_dataset(results / "collected" / "scene~tanker_braking.nc") as ds:
+        assert (ds["status"] == "completed").all()
+        late = ds["elevation"].sel(time=slice(0.8, 0.9)).mean("time")  # 0.1 s after the stop; still 0.2 m
+        assert (late.sel(gauge="front") > 0.3).all() and (late.sel(gauge="rear") < 0.12).all(), late.values

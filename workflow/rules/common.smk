@@ -128,13 +128,17 @@ def estimated_runtime_minutes(wildcards):
 
 
 def figures_to_draw():
-    """Configured figures whose scenes all run, plus one validation figure per validation scene."""
+    """Configured figures whose scenes all run, plus a time-history figure of every probe for each
+    validation scene (against the experiment) and each user's own scene (role own)."""
     figs = {f["name"]: f for f in config["figures"] if all(s in SCENES for s in f["scenes"])}
+    captions = {"validation": "Validation: scene {} against the experiment.",
+                "own": "Scene {}: every probe, every wall condition and resolution."}
     for scene in SCENES:
-        if config["scenes"][scene]["role"] == "validation":
-            name = f"validation_{scene}"
+        role = config["scenes"][scene]["role"]
+        if role in captions:
+            name = f"{role}_{scene}"
             figs[name] = {"name": name, "kind": "time_history", "scenes": [scene], "probes": [],
-                          "caption": f"Validation: scene {scene} against the experiment.", "all_beta": False}
+                          "caption": captions[role].format(scene), "all_beta": False}
     return figs
 
 

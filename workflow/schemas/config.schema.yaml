@@ -187,7 +187,7 @@ properties:
     default: []
     description: >
       The figures. A figure is drawn only when all its scenes are in run_scenes. Validation scenes
-      (role validation) also get one time-history figure each, automatically.
+      (role validation) and a user's own scenes (role own) also get one time-history figure each, automatically.
     items:
       type: object
       additionalProperties: false
@@ -222,8 +222,8 @@ properties:
           items: {enum: [bc, d0, beta, solver]}
           description: The sweep axes that apply to this scene ('beta' only with a body).
         role:
-          enum: [paper, verification, validation]
-          description: "paper: reproduces a figure of the paper; verification: exact reference; validation: experiment data."
+          enum: [paper, verification, validation, own]
+          description: "paper: reproduces a figure of the paper; verification: exact reference; validation: experiment data; own: a user's tank (scored against its finest run, one time-history figure of every probe)."
         reference:
           enum: [finest, experiment, hydrostatic]
           default: finest

@@ -35,7 +35,7 @@ def time_history(spec, datasets, config):
         for point in points:
             ax.plot(ds["time"], series.sel(point), lw=1.0, label=P.point_label(point, ds), **P.point_style(point, ds))
         P.overlay_experiment(ax, config, scene, probe)
-        ax.set_ylabel(f"{probe}: {P.axis_label(series)}", fontsize=8)
+        ax.set_ylabel(P.probe_label(probe, series), fontsize=8)
         ax.legend(fontsize=7, loc="lower right")
     axes[-1, 0].set_xlabel(P.axis_label(ds["time"]))
     fig.suptitle(f"scene {scene}", fontsize=10)
@@ -53,7 +53,7 @@ def comparison(spec, datasets, config):
             ax.plot(ds["time"], series.sel(point), lw=1.0, color=f"C{k}",
                     label=f"scene {scene}: {P.point_label(point, ds)}")
         P.overlay_experiment(ax, config, spec["scenes"][0], probe)
-        ax.set_ylabel(f"{probe}: {P.axis_label(series)}", fontsize=8)
+        ax.set_ylabel(P.probe_label(probe, series), fontsize=8)
         ax.legend(fontsize=7, loc="lower right")
     axes[-1, 0].set_xlabel("simulated time (s)")
     return fig
@@ -70,7 +70,7 @@ def density_ratio(spec, datasets, config):
             point = P.selected_point(ds, config, beta=float(beta))
             ax.plot(ds["time"], series.sel(point), lw=1.0, color=f"C{k}", label=P.point_label(point, ds))
         P.overlay_experiment(ax, config, scene, probe)
-        ax.set_ylabel(f"{probe}: {P.axis_label(series)}", fontsize=8)
+        ax.set_ylabel(P.probe_label(probe, series), fontsize=8)
         ax.legend(fontsize=7, loc="lower right")
     axes[-1, 0].set_xlabel("simulated time (s)")
     return fig
@@ -121,7 +121,7 @@ def hydrostatic(spec, datasets, config):
         else:
             exact = depth
         ax.axhline(exact, color="k", lw=1.2, ls="-.", label="exact")
-        ax.set_ylabel(f"{probe}: {P.axis_label(series)}", fontsize=8)
+        ax.set_ylabel(P.probe_label(probe, series), fontsize=8)
         ax.legend(fontsize=7, loc="lower right")
     axes[-1, 0].set_xlabel("simulated time (s)")
     fig.suptitle(f"scene {scene}: exact p = rho0 g (d - y), d = {depth} m", fontsize=10)

@@ -23,6 +23,12 @@ def axis_label(da):
     return f"{name} ({units})" if units and units != "1" else name
 
 
+def probe_label(probe, series):
+    """A short axis label for one probe's series: ``P1: pressure (Pa)`` (the long name is in the caption)."""
+    units = series.attrs.get("units")
+    return f"{probe}: {series.name} ({units})" if units and units != "1" else f"{probe}: {series.name}"
+
+
 def probe_series(ds, probe):
     """The variable holding ``probe`` (pressure probe or gauge), selected at that probe."""
     if probe in ds["pressure_probe"].values:

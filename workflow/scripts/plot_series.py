@@ -25,7 +25,8 @@ def time_history(spec, datasets, config):
     scene = spec["scenes"][0]
     ds = datasets[scene]
     probes = probes_of(spec, ds)
-    fig, axes = plt.subplots(len(probes), 1, figsize=(8, 2.8 * len(probes)), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(len(probes), 1, figsize=(8, 2.8 * len(probes)), sharex=True, squeeze=False,
+                             layout="constrained")
     points = P.sweep_points(ds)
     if "density_ratio" in ds.dims:
         beta = P.selected_point(ds, config)["density_ratio"]
@@ -44,7 +45,8 @@ def time_history(spec, datasets, config):
 
 def comparison(spec, datasets, config):
     probes = spec["probes"] or P.all_probes(datasets[spec["scenes"][0]])
-    fig, axes = plt.subplots(len(probes), 1, figsize=(8, 2.8 * len(probes)), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(len(probes), 1, figsize=(8, 2.8 * len(probes)), sharex=True, squeeze=False,
+                             layout="constrained")
     for ax, probe in zip(axes[:, 0], probes):
         for k, scene in enumerate(spec["scenes"]):
             ds = datasets[scene]
@@ -63,7 +65,8 @@ def density_ratio(spec, datasets, config):
     scene = spec["scenes"][0]
     ds = datasets[scene]
     probes = probes_of(spec, ds)
-    fig, axes = plt.subplots(len(probes), 1, figsize=(8, 2.8 * len(probes)), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(len(probes), 1, figsize=(8, 2.8 * len(probes)), sharex=True, squeeze=False,
+                             layout="constrained")
     for ax, probe in zip(axes[:, 0], probes):
         series = P.probe_series(ds, probe)
         for k, beta in enumerate(ds["density_ratio"].values):

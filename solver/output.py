@@ -55,6 +55,12 @@ def sweep_coordinates(scene):
     return coords
 
 
+def _umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def write_atomic(ds, path):
     """Write ``ds`` to ``path`` through a temporary file in the same folder and an atomic rename."""
     path = Path(path)
@@ -63,6 +69,7 @@ def write_atomic(ds, path):
     os.close(fd)
     try:
         ds.to_netcdf(tmp, engine="netcdf4")
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp's 0600 would keep the result from the group and others
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):

@@ -1,4 +1,5 @@
 """Smoke runs of every scene and wall condition, run status on failure, and the netCDF output."""
+import os
 import subprocess
 import sys
 
@@ -43,6 +44,9 @@ def test_output_is_self_describing(tmp_path):
     assert ds.sizes["snapshot"] == 1 and ds.sizes["particle"] == ds.attrs["n_particles"]
     assert float(ds.density_ratio) == 0.52
     assert not list(tmp_path.glob(".*.tmp"))
+    mask = os.umask(0)
+    os.umask(mask)
+    assert path.stat().st_mode & 0o777 == 0o666 & ~mask  # readable as any file the user writes, not 0600
 
 
 def test_pcg_iteration_cap_stops_the_run_as_diverged():

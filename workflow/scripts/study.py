@@ -12,7 +12,8 @@ the run's netCDF is ``<results_dir>/runs/<run id>.nc``, with ``.log`` and ``.ben
 The stability study (config ``stability``) adds rows of role ``stability`` to the same table: one per
 name in ``stability.run_variants``, with run id ``stability/<variant>`` and netCDF
 ``<results_dir>/stability/<variant>.nc``. A variant is a base scene plus ``--set``-style solver
-overrides at ``stability.d0``, simulated to its own end time (else ``stability.end_time``).
+overrides at ``stability.d0``, simulated to its own end time (else ``stability.end_time``); one that
+repeats a study run exactly (column ``same_as``) reads that run's file instead of being simulated.
 ``main_runs`` and ``stability_runs`` split the table.
 
 Importable without Snakemake (the tests and ``predict_cost.py`` use it).

@@ -181,3 +181,28 @@ def test_a_second_signal_mid_step_keeps_the_consistent_checkpoint(tmp_path, monk
     resumed = run(scene, checkpoint=checkpoint)
     for name in ["pressure", "elevation"]:
         xr.testing.assert_equal(resumed[name], full[name])
+
+
+def test_a_resumed_run_is_costed_whole(tmp_path):
+    """Snakemake's benchmark file of a resumed job covers only its last start; the collected job wall
+    time (the cost tables and error_vs_walltime) takes the solver's cumulative wall time when larger."""
+    import sys
+
+    from conftest import ROOT
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import collect
+    from solver.output import write_atomic
+
+    scene = load_scene(SCENES / "E_free_sloshing.yaml", E_TINY + ["output.snapshot_times=[]"])
+    ds = run(scene)
+    ds.attrs["wall_time_s"] = 3600.0  # as if most of the run had happened before the last start
+    write_atomic(ds, tmp_path / "run.nc")
+    bench = tmp_path / "run.benchmark.tsv"
+    bench.write_text("s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+                     "12.5\t0:00:12\t400\t600\t300\t350\t0\t1\t95\t11.9\n")
+    out, _ = collect.reduce_run(tmp_path / "run.nc", bench, {}, collect.time_base(0.05, 0.01))
+    assert float(out["benchmark_wall_time"]) == 3600.0
+    ds.attrs["wall_time_s"] = 2.0  # an uninterrupted run: the job (imports, compilation) takes longer
+    write_atomic(ds, tmp_path / "run.nc")
+    out, _ = collect.reduce_run(tmp_path / "run.nc", bench, {}, collect.time_base(0.05, 0.01))
+    assert float(out["benchmark_wall_time"]) == 12.5

@@ -69,8 +69,12 @@ def reduce_run(path, bench, params, base):
         "n_fluid": (attrs["n_fluid"], {"units": "1", "long_name": "fluid particles"}),
         "wall_time": (attrs["wall_time_s"], {"units": "s", "long_name": "solver wall time (time loop)"}),
     }
-    for key, value in read_benchmark(bench).items():
-        units, long_name = {"benchmark_wall_time": ("s", "job wall time (benchmark file)"),
+    job = read_benchmark(bench)
+    # a run resumed from a checkpoint: the benchmark saw only its last start, the solver counts it all
+    job["benchmark_wall_time"] = max(job["benchmark_wall_time"], float(attrs["wall_time_s"]))
+    for key, value in job.items():
+        units, long_name = {"benchmark_wall_time": ("s", "job wall time (benchmark file; the solver's cumulative "
+                                                         "wall time if larger, as for a resumed run)"),
                             "max_rss": ("MB", "peak resident memory (benchmark file)"),
                             "cpu_time": ("s", "job CPU time (benchmark file)"),
                             "mean_load": ("%", "mean CPU load (benchmark file)")}[key]
@@ -139,4 +143,5 @@ def main(smk):
     log.info("wrote %s with dims %s", smk.output[0], dict(combined.sizes))
 
 
-main(snakemake)  # noqa: F821
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821

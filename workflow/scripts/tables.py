@@ -149,7 +149,9 @@ def main(smk):
     n_bad = int((runs["status"] != "completed").sum())
     write(runs, out.runs_csv, out.runs_md, "Runs",
           [f"{len(runs)} runs, {n_bad} not completed (their status and reason are listed; their errors cover "
-           "the time they reached). Wall and CPU time and peak memory come from the benchmark files."])
+           "the time they reached). Wall and CPU time and peak memory come from the benchmark files; for a run "
+           "resumed from a checkpoint, whose benchmark covers only its last start, the job wall time is the "
+           "solver's cumulative wall time (its CPU time stays the last start's)."])
     write(errs, out.errors_csv, out.errors_md, "Errors of every run against its reference",
           ["Definitions: see metrics.md. `self` rows are the reference runs themselves (zero error)."])
     defs = pd.DataFrame(M.DEFINITIONS, columns=["metric", "units", "definition"])

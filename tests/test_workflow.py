@@ -325,3 +325,35 @@ def test_your_own_tank_in_the_study(tmp_path):
         assert (ds["status"] == "completed").all()
         late = ds["elevation"].sel(time=slice(0.8, 0.9)).mean("time")  # 0.1 s after the stop; still 0.2 m
         assert (late.sel(gauge="front") > 0.3).all() and (late.sel(gauge="rear") < 0.12).all(), late.values
+
+
+def test_cost_model_takes_the_steps_a_scene_measured():
+    """Steps per simulated second come from the scene's measured finest run, scaled by d0 (B at d0 = 0.01
+    takes 1,446 a second against dt_max's 1,000); the measurements were once matched by the scene file's
+    name instead of the study's key and never used."""
+    from predict_cost import predict
+
+    config = study.validate_config(study.load_config(CONFIG))
+    config["run_scenes"] = ["A"]
+    meas = pd.DataFrame({"scene": ["A"], "d0": [0.01], "n": [2824.0], "steps": [20000.0], "wall": [200.0],
+                         "t": [10.0], "status": ["completed"]})
+    _, runs, _ = predict(config, meas, 7e4)
+    steps = runs.set_index("run")["steps"]
+    assert steps["scene~A/bc~neumann/d0~0.01"] == 20000 and steps["scene~A/bc~neumann/d0~0.005"] == 40000
+
+
+def test_cost_model_keeps_a_scene_s_own_speed():
+    """A scene whose runs go 1.5 times faster than the fit through every scene's runs is predicted so."""
+    from predict_cost import predict
+
+    config = study.validate_config(study.load_config(CONFIG))
+    config["run_scenes"] = ["A", "E"]
+    n, steps, t = [2824.0, 9184.0], [10000.0, 20000.0], [10.0, 10.0]
+    wall_a = [ni * si / 2e5 for ni, si in zip(n, steps)]  # A at 2e5 particle-steps/s
+    wall_e = [w / 1.5 for w in wall_a]  # E 1.5 times faster
+    meas = pd.DataFrame({"scene": ["A", "A", "E", "E"], "d0": [0.01, 0.005] * 2, "n": n * 2, "steps": steps * 2,
+                         "wall": wall_a + wall_e, "t": t * 2, "status": ["completed"] * 4})
+    _, runs, _ = predict(config, meas, 7e4)
+    runs = runs.set_index("run")["predicted_s"]
+    ratio = runs["scene~A/bc~neumann/d0~0.01"] / runs["scene~E/bc~neumann/d0~0.01"]
+    assert ratio == pytest.approx(1.5, rel=1e-9)

@@ -4,7 +4,10 @@ Model: a run costs particles x steps / throughput(particles) seconds on one thre
 particles counted exactly by the solver's geometry, steps = end_time x max(1 / dt_max, steps per
 simulated second measured at d0_m scaled by d0_m / d0), and throughput = a N^b fitted to the
 measured runs (particles x steps / solver wall time) when their particle counts span a factor of
-two, else their median throughput (config cost.particle_steps_per_second without any run).
+two, else their median throughput (config cost.particle_steps_per_second without any run). A scene
+with runs of its own scales that throughput by their median ratio of measured to fitted throughput
+(its pressure solves take more or fewer iterations than the average scene's: B's shallow water about
+1.5 times fewer).
 
 Snakemake: ``snakemake predict_cost --configfile config/smoke.yaml`` calibrates on the smoke runs and
 predicts config cost.predict_for (default config/config.yaml). Command line:
@@ -70,12 +73,16 @@ def predict(study_config, meas, default_rate):
         scene = study.resolve_scene(study_config, row["scene"], params)
         n = study.particle_count(scene)
         sps = 1.0 / scene["numerics"]["dt_max"]
-        m = meas[(meas["scene"] == scene["name"]) & (meas["t"] > 0)] if len(meas) else meas
+        m = meas[(meas["scene"] == row["scene"]) & (meas["t"] > 0)] if len(meas) else meas  # study scene keys
+        speed = 1.0
         if len(m):
             k = m["d0"].idxmin()
             sps = max(sps, m.loc[k, "steps"] / m.loc[k, "t"] * m.loc[k, "d0"] / scene["numerics"]["d0"])
+            ok = m[(m["status"] == "completed") & (m["wall"] > 0.5)]
+            if len(ok):
+                speed = float(np.median([r.n * r.steps / r.wall / rate(r.n) for r in ok.itertuples()]))
         steps = scene["end_time"] * sps
-        seconds = n * steps / rate(n)
+        seconds = n * steps / (rate(n) * speed)
         bench = Path(study.REPO) / study_config["results_dir"] / "runs" / f"{run}.benchmark.tsv"
         measured = float(pd.read_csv(bench, sep="\t")["s"].iloc[-1]) if bench.is_file() else np.nan
         rows.append({"scene": row["scene"], "run": run, "particles": n, "steps": round(steps),

@@ -33,7 +33,7 @@ rule stability_table:
         md=f"{R}/tables/stability.md",
     params:
         variants=VARIANTS,
-        shared={v: shared_run(v) for v in VARIANTS if shared_run(v)},
+        shared=STABILITY["same_as"].dropna().rename(lambda run: run.split("/", 1)[1]).to_dict(),
     log:
         f"{R}/tables/stability.log",
     script:

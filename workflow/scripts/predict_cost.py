@@ -47,11 +47,16 @@ def measurements(paths):
 MIN_SPREAD = 2.0
 
 
+def completed_runs(meas):
+    """The measured runs a throughput can be read from, and that throughput (particle-steps/s)."""
+    ok = meas[(meas["status"] == "completed") & (meas["wall"] > 0.5)] if len(meas) else meas
+    return ok, ok["n"] * ok["steps"] / ok["wall"]
+
+
 def throughput_model(meas, default):
     """``(rate(n), description)``: a N^b fitted over at least two resolutions, else one constant (the
     measured median when there are runs, else ``default``)."""
-    ok = meas[(meas["status"] == "completed") & (meas["wall"] > 0.5)] if len(meas) else meas
-    rate = ok["n"] * ok["steps"] / ok["wall"]
+    ok, rate = completed_runs(meas)
     if len(ok) == 0:
         return (lambda n: default), f"constant {default:.3g} particle-steps/s (config cost)"
     if ok["n"].max() < MIN_SPREAD * ok["n"].min():
@@ -78,9 +83,9 @@ def predict(study_config, meas, default_rate):
         if len(m):
             k = m["d0"].idxmin()
             sps = max(sps, m.loc[k, "steps"] / m.loc[k, "t"] * m.loc[k, "d0"] / scene["numerics"]["d0"])
-            ok = m[(m["status"] == "completed") & (m["wall"] > 0.5)]
+            ok, measured = completed_runs(m)
             if len(ok):
-                speed = float(np.median([r.n * r.steps / r.wall / rate(r.n) for r in ok.itertuples()]))
+                speed = float(np.median(measured / ok["n"].map(rate)))
         steps = scene["end_time"] * sps
         seconds = n * steps / (rate(n) * speed)
         bench = Path(study.REPO) / study_config["results_dir"] / "runs" / f"{run}.benchmark.tsv"

@@ -84,6 +84,16 @@ def error_rows(scene, ds, config):
     return rows
 
 
+def reference_label(rows):
+    """What a panel's errors are measured against: ``finest C1, same beta`` from the reference run's id
+    (``scene~C/bc~neumann/d0~0.005/beta~0.52``), else the reference kind (exact, experiment)."""
+    if rows["reference"].iloc[0] != "finest run":
+        return rows["reference"].iloc[0]
+    params = dict(part.split("~") for part in rows["reference_detail"].iloc[0].split(" [")[0].split("/")[1:])
+    label = "finest " + study.BC_LABELS.get(params.get("bc"), params.get("bc", "run"))
+    return label + (f", {params['solver']}" if "solver" in params else "") + (", same beta" if "beta" in params else "")
+
+
 def error_vs_walltime(errors, outputs):
     usable = errors[(errors["reference"] != "self") & np.isfinite(errors["nrms"].astype(float))]
     panels = usable.groupby(["scene", "probe"], sort=False)
@@ -104,15 +114,7 @@ def error_vs_walltime(errors, outputs):
             face = colour if r["status"] == "completed" else "none"
             ax.scatter(r["job_wall_time_s"], r["nrms"], marker=markers.get(r["bc"], "x"), edgecolors=colour,
                        facecolors=face, zorder=2)
-        reference = group["reference"].iloc[0]
-        if reference == "finest run":
-            reference = group["reference_detail"].iloc[0].split(" [")[0]
-            reference = "finest " + ", ".join(p.replace("~", " = ") for p in reference.split("/")[1:]
-                                              if not p.startswith("d0~") and not p.startswith("beta~"))
-            reference = reference.replace("bc = neumann", "C1").replace("bc = dirichlet", "C2")
-            if group["beta"].notna().any():
-                reference += ", same beta"
-        ax.set_title(f"scene {scene}, {probe} (vs {reference})", fontsize=8)
+        ax.set_title(f"scene {scene}, {probe} (vs {reference_label(group)})", fontsize=8)
         ax.set_xlabel("job wall time (s)")
         ax.set_ylabel("nrms error (1)")
         walls = group["job_wall_time_s"].to_numpy(float)

@@ -176,3 +176,39 @@ def wall_face_points(scene, particles):
         qx[ghost] = np.where(particles.side[ghost] < 0, left, right)
         qy[ghost] = np.clip(particles.y[ghost], 0.0, top)
     return qx, qy
+
+
+def wall_normals(scene, particles):
+    """Unit normal of the wall face each wall particle stands behind, pointing into the water.
+
+    ``n = (q - r) / |q - r|`` with ``q`` the nearest point of the water's boundary: for tank dummies
+    :func:`wall_face_points` (a dummy in a corner block gets the diagonal to the corner); for a baffle
+    face's dummies the nearer of their face and the part of the baffle's top on their side of the
+    mid-plane (equally near: the diagonal). 0 for fluid and body particles. The collision direction of
+    ``numerics.collision_normal = wall`` (:func:`solver.operators.collisions`).
+    """
+    x, y = particles.x, particles.y
+    qx, qy = wall_face_points(scene, particles)
+    nx, ny = _unit(qx - x, qy - y)
+    ghost = particles.side != 0
+    if ghost.any():
+        cut_x, top = baffle_cut(scene)
+        left, right, _ = baffle_faces(scene["baffle"], scene["numerics"]["d0"])
+        lo = np.where(particles.side < 0, left, cut_x)
+        hi = np.where(particles.side < 0, cut_x, right)
+        tx, ty = np.clip(x, lo, hi) - x, top - y
+        to_face = np.hypot(qx - x, qy - y)
+        to_top = np.hypot(tx, ty)
+        ux, uy = _unit(tx, ty)
+        tie = np.isclose(to_top, to_face, rtol=0.0, atol=1e-9 * scene["numerics"]["d0"])
+        dx, dy = _unit(nx + ux, ny + uy)
+        nx = np.where(ghost & tie, dx, np.where(ghost & (to_top < to_face), ux, nx))
+        ny = np.where(ghost & tie, dy, np.where(ghost & (to_top < to_face), uy, ny))
+    wall = particles.kind == WALL
+    return np.where(wall, nx, 0.0), np.where(wall, ny, 0.0)
+
+
+def _unit(vx, vy):
+    norm = np.hypot(vx, vy)
+    norm = np.where(norm > 0.0, norm, np.inf)
+    return vx / norm, vy / norm

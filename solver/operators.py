@@ -300,23 +300,33 @@ def _contact_normal(i, j, x, y, d2):
 
 
 @njit
-def _wall_contact(i, j, kind, side, x, y, d2, cut_x, cut_top):
+def _wall_contact(i, j, kind, side, x, y, d2, cut_x, cut_top, wall_nx, wall_ny):
     """``(n_x, n_y, True)`` when ``j`` is a wall particle closer than ``sqrt(d2)`` to ``i`` that the baffle
-    does not hide from it (``cut_x`` NaN without a baffle); ``(0, 0, False)`` otherwise."""
+    does not hide from it (``cut_x`` NaN without a baffle); ``(0, 0, False)`` otherwise.
+
+    ``n`` is the unit vector from ``j`` to ``i`` (``numerics.collision_normal = pair``) or, when
+    ``wall_nx`` is not empty (``wall``), ``j``'s face normal ``(wall_nx[j], wall_ny[j])``."""
     if kind[j] != WALL:
         return 0.0, 0.0, False
     if np.isfinite(cut_x) and _baffle_blocks(np.int64(i), j, x, y, side, cut_x, cut_top):
         return 0.0, 0.0, False
-    return _contact_normal(i, j, x, y, d2)
+    nx, ny, close = _contact_normal(i, j, x, y, d2)
+    if close and wall_nx.size:
+        return wall_nx[j], wall_ny[j], True
+    return nx, ny, close
 
 
 @njit
-def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, cut_top, max_sweeps=16):
+def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, cut_top, wall_nx, wall_ny,
+               max_sweeps=16):
     """Koshizuka's collision model (Koshizuka & Oka 1996; Lee et al. 2011) against the walls.
 
     A fluid particle ``i`` closer than ``distance`` to a wall particle ``j`` and approaching it
     loses the approaching normal velocity, ``u_i -= (1 + e) (u_ij . n) n`` with ``n = r_ij / |r_ij|``
-    (walls do not move). Free-surface particles carry p = 0 and so feel no pressure from a wall:
+    (walls do not move), or with ``n`` the normal of ``j``'s wall face when ``wall_nx, wall_ny`` are
+    given (:func:`solver.geometry.wall_normals`; empty arrays: the pair line). On the pair line a
+    particle sliding along a wall, in contact with the dummy ahead of it, loses tangential velocity
+    too; the face normal leaves it. Free-surface particles carry p = 0 and so feel no pressure from a wall:
     without this they would pass through. Dummies the baffle hides from ``i`` (the other face's
     stack, which lies in the water beside a thin baffle) are not walls to it. Fluid against a body:
     :func:`body_collisions`; a body against the walls: :func:`body_wall_collisions`.
@@ -339,7 +349,7 @@ def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, c
             e = restitution if sweep == 0 else 0.0
             approaching = False
             for k in range(ptr[i], ptr[i + 1]):
-                nx, ny, close = _wall_contact(i, idx[k], kind, side, x, y, d2, cut_x, cut_top)
+                nx, ny, close = _wall_contact(i, idx[k], kind, side, x, y, d2, cut_x, cut_top, wall_nx, wall_ny)
                 if not close:
                     continue
                 vn = u[i] * nx + v[i] * ny
@@ -409,12 +419,13 @@ def body_collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution, rig
 
 
 @njit
-def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigid, cut_x, cut_top, max_sweeps=16):
+def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigid, cut_x, cut_top, wall_nx, wall_ny,
+                         max_sweeps=16):
     """The collision model between a rigid body and the walls, after the body's projection.
 
     A body particle ``j`` (rigid velocity ``u_j = T + omega e_z x q_j``, ``q_j = r_j - c``; ``rigid`` as in
     :func:`body_collisions`) closer than ``distance`` to a wall particle ``w`` and approaching it,
-    ``v_n = u_j . n < 0`` with ``n = r_jw / |r_jw|``, takes the impulse of a rigid contact with an
+    ``v_n = u_j . n < 0`` with ``n = r_jw / |r_jw|`` (or ``w``'s face normal, as in :func:`collisions`), takes the impulse of a rigid contact with an
     immovable wall,
 
     .. math::
@@ -440,7 +451,7 @@ def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigi
             if kind[j] != BODY:
                 continue
             for k in range(ptr[j], ptr[j + 1]):
-                nx, ny, close = _wall_contact(j, idx[k], kind, side, x, y, d2, cut_x, cut_top)
+                nx, ny, close = _wall_contact(j, idx[k], kind, side, x, y, d2, cut_x, cut_top, wall_nx, wall_ny)
                 if not close:
                     continue
                 qx = x[j] - cx

@@ -23,7 +23,7 @@ import numpy as np
 from . import ppe
 from .excitation import Excitation
 from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, lattice_kernel_sum, smoothing_length,
-                       wall_face_points)
+                       wall_face_points, wall_normals)
 from .linsolve import make_solver
 from .neighbours import bin_particles, find_neighbours
 from .operators import (body_collisions, body_wall_collisions, collisions, divergence, interpolate, kernel_sum, pair_quantities,
@@ -94,6 +94,7 @@ class Simulation:
             norm[norm == 0.0] = np.inf  # fluid and body particles: n = 0
             self.wall_normal = (nx / norm, ny / norm)
             self._wall_uv = (np.empty(pa.n), np.empty(pa.n))
+        self.collision_normals = wall_normals(scene, pa) if num["collision_normal"] == "wall" else (np.empty(0), np.empty(0))
         self.baffle_box = baffle_faces(scene["baffle"], self.d0) if scene["baffle"] is not None else None
         if self.body is not None:  # half sizes of the area the body's particles represent
             self.body_half = (np.ptp(self.body.offset_x) / 2 + self.d0 / 2, np.ptp(self.body.offset_y) / 2 + self.d0 / 2)
@@ -234,7 +235,7 @@ class Simulation:
         contact = num["collision_distance"] * self.d0
         if contact > 0:
             n_collisions = collisions(ptr, idx, pa.kind, pa.side, pa.x, pa.y, pa.u, pa.v, contact,
-                                      num["collision_restitution"], *self.cut)
+                                      num["collision_restitution"], *self.cut, *self.collision_normals)
         if self.body is not None:
             self.body.project(pa.u[self.body_mask], pa.v[self.body_mask])
             if contact > 0:
@@ -242,7 +243,8 @@ class Simulation:
                 n_collisions += body_collisions(ptr, idx, pa.kind, pa.mass, pa.x, pa.y, pa.u, pa.v, contact,
                                                 num["collision_restitution"], state)
                 n_collisions += body_wall_collisions(ptr, idx, pa.kind, pa.side, pa.x, pa.y, contact,
-                                                     num["collision_restitution"], state, *self.cut)
+                                                     num["collision_restitution"], state, *self.cut,
+                                                     *self.collision_normals)
                 self.body.set_velocity(state)
             pa.u[self.body_mask], pa.v[self.body_mask] = self.body.particle_velocities()
         interior = self.fluid & ~surface

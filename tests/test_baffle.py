@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from solver import load_scene, run
-from solver.geometry import baffle_cut, baffle_faces
+from solver.geometry import baffle_cut, baffle_faces, wall_normals
 from solver.operators import collisions
 from solver.particles import FLUID, WALL
 from solver.probes import Probes
@@ -80,14 +80,14 @@ def test_collisions_ignore_the_other_faces_dummies(baffle_tank):
     u, v = np.zeros(pa.n), np.zeros(pa.n)
     x[i] -= 0.3 * D0  # 0.3 d0 from the hidden dummy, heading for it
     u[i] = 1.0
-    hits = collisions(ptr, idx, pa.kind, pa.side, x, y, u, v, 0.75 * D0, 0.2, *sim.cut)
+    hits = collisions(ptr, idx, pa.kind, pa.side, x, y, u, v, 0.75 * D0, 0.2, *sim.cut, *sim.collision_normals)
     assert hits == 0 and u[i] == 1.0 and v[i] == 0.0
     foot = _particle_at(sim, left - 0.5 * D0, 0.5 * D0)
     y[foot] -= 0.3 * D0
     v[:] = 0.0
     u[:] = 0.0
     v[foot] = -1.0
-    hits = collisions(ptr, idx, pa.kind, pa.side, x, y, u, v, 0.75 * D0, 0.2, *sim.cut)
+    hits = collisions(ptr, idx, pa.kind, pa.side, x, y, u, v, 0.75 * D0, 0.2, *sim.cut, *sim.collision_normals)
     assert hits >= 1 and v[foot] > 0.0
 
 
@@ -116,3 +116,33 @@ def test_baffle_scene_conserves_volume_and_is_never_crossed():
     assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
     drift = float(abs(ds.fluid_volume / ds.fluid_volume[0] - 1).max())
     assert drift < 0.01, f"volume drift {drift:.4f}"
+
+
+def test_wall_normals_point_from_each_dummy_to_its_face(baffle_tank):
+    """``numerics.collision_normal = wall``: the tank's dummies face into the tank (a corner block's
+    diagonally), a baffle face's dummies away from the face, and its top corner's diagonally up."""
+    sim = baffle_tank[0]
+    pa = sim.particles
+    nx, ny = wall_normals(sim.scene, pa)
+    wall = pa.kind == WALL
+    assert np.allclose(np.hypot(nx[wall], ny[wall]), 1.0, rtol=0, atol=1e-12)
+    assert not nx[~wall].any() and not ny[~wall].any()
+    length, height = sim.scene["tank"]["length"], sim.scene["tank"]["height"]
+    tank = wall & (pa.side == 0)
+    inside_x, inside_y = (pa.x > 0) & (pa.x < length), (pa.y > 0) & (pa.y < height)
+
+    def normals(mask):
+        assert mask.any()
+        return {(round(a, 12), round(b, 12)) for a, b in zip(nx[mask], ny[mask])}
+
+    assert normals(tank & inside_x & (pa.y < 0)) == {(0.0, 1.0)}
+    assert normals(tank & inside_y & (pa.x < 0)) == {(1.0, 0.0)}
+    assert normals(tank & inside_y & (pa.x > length)) == {(-1.0, 0.0)}
+    corner = tank & (pa.x < 0) & (pa.y < 0)
+    assert np.all(nx[corner] > 0) and np.all(ny[corner] > 0)
+    left, right, top = baffle_faces(sim.scene["baffle"], D0)
+    for side, face, sign in ((-1, left, -1.0), (1, right, 1.0)):
+        first = wall & (pa.side == side) & (np.abs(pa.x - (face - sign * 0.5 * D0)) < 1e-9)
+        assert normals(first & (pa.y > 0) & (pa.y < top - D0)) == {(sign, 0.0)}
+        top_corner = first & (np.abs(pa.y - (top - 0.5 * D0)) < 1e-9)
+        assert normals(top_corner) == {(round(sign / np.sqrt(2), 12), round(1 / np.sqrt(2), 12))}

@@ -9,6 +9,8 @@ from solver.simulation import Simulation
 
 from conftest import SCENES
 
+PAIR = (np.empty(0), np.empty(0))  # numerics.collision_normal = pair: the line from dummy to particle
+
 G = 9.81
 
 
@@ -110,7 +112,7 @@ def test_body_wall_collision_is_a_rigid_contact():
 
     vn0, L0 = tip_normal_velocity(rigid), momentum_about_contact(rigid)
     assert vn0 < 0
-    hits = body_wall_collisions(ptr, idx, kind, side, x, y, 0.75 * d0, e, rigid, np.nan, np.nan)
+    hits = body_wall_collisions(ptr, idx, kind, side, x, y, 0.75 * d0, e, rigid, np.nan, np.nan, *PAIR)
     assert hits == 1
     assert tip_normal_velocity(rigid) == pytest.approx(-e * vn0, rel=1e-12)
     assert momentum_about_contact(rigid) == pytest.approx(L0, rel=1e-12)
@@ -134,7 +136,7 @@ def test_block_falling_flat_on_the_floor_bounces():
     cx, cy = x[body].mean(), y[body].mean()
     qx, qy = x[body] - cx, y[body] - cy
     rigid = np.array([cx, cy, 0.0, -0.5, 0.0, mass[body].sum(), float(np.sum(mass[body] * (qx**2 + qy**2)))])
-    hits = body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan)
+    hits = body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan, *PAIR)
     assert hits > 0
     bottom = qy < qy.min() + 1e-12
     assert np.all(rigid[3] + rigid[4] * qx[bottom] >= -1e-12)
@@ -246,7 +248,7 @@ def test_body_in_a_corner_leaves_no_contact_approaching():
         speed, heading = rng.uniform(0.1, 1.0), rng.uniform(np.pi, 1.5 * np.pi)
         rigid = np.array([cx, cy, speed * np.cos(heading), speed * np.sin(heading), rng.uniform(-20, 20),
                           mass[body].sum(), inertia])
-        body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan)
+        body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan, *PAIR)
         for j in np.flatnonzero(body):
             dx, dy = x[j] - x[~body], y[j] - y[~body]
             r = np.hypot(dx, dy)

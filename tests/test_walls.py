@@ -106,17 +106,27 @@ def test_c2_pins_the_kernel_deficient_dummy_layer(wall_pressure):
         assert abs(row_sum) < 1e-12
 
 
-def test_collisions_leave_no_contact_approaching_in_a_corner():
+def _corner_normals(wx, wy):
+    """Face normals of a dummy lattice filling x < 0 or y < 0: the tank's corner at the origin."""
+    qx, qy = np.maximum(wx, 0.0) - wx, np.maximum(wy, 0.0) - wy
+    norm = np.hypot(qx, qy)
+    return qx / norm, qy / norm
+
+
+@pytest.mark.parametrize("collision_normal", ["pair", "wall"])
+def test_collisions_leave_no_contact_approaching_in_a_corner(collision_normal):
     """Water pressed into a corner of the dummy lattice (C2 draws it there at 7 g) touches several
     dummies at once. After the collisions no contact may still approach, or the particle slides between
     two dummy columns through the wall: scene A with C2 at d0 = 0.005 lost a corner particle through
-    the floor at 0.253 s when each contact was corrected once, in neighbour order."""
+    the floor at 0.253 s when each contact was corrected once, in neighbour order. "Approach" is along
+    the collision direction: the pair line, or the face normal of the touched dummy."""
     from solver.operators import collisions
 
     d0 = 0.01
     layers = 4
     wx, wy = np.meshgrid((np.arange(-layers, 6) + 0.5) * d0, (np.arange(-layers, 6) + 0.5) * d0)
     wall = (wx < 0) | (wy < 0)
+    face_nx, face_ny = _corner_normals(wx[wall], wy[wall])
     rng = np.random.default_rng(7)
     n = 400
     fx, fy = rng.uniform(-0.1, 1.0, n) * d0, rng.uniform(-0.1, 1.0, n) * d0  # each its own test
@@ -130,10 +140,45 @@ def test_collisions_leave_no_contact_approaching_in_a_corner():
         u, v = np.zeros(x.size), np.zeros(x.size)
         u[0], v[0] = speed[i] * np.cos(angle[i]), speed[i] * np.sin(angle[i])
         ptr, idx = find_neighbours(x, y, 3.6 * d0, np.array([-0.1, 0.1, -0.1, 0.1]))
-        collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, u, v, 0.75 * d0, 0.2, np.nan, np.nan)
         r = np.hypot(x[0] - x[1:], y[0] - y[1:])
+        if collision_normal == "pair":
+            normals = (np.empty(0), np.empty(0))
+            nx, ny = (x[0] - x[1:]) / r, (y[0] - y[1:]) / r
+        else:
+            normals = (np.r_[0.0, face_nx], np.r_[0.0, face_ny])
+            nx, ny = face_nx, face_ny
+        collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, u, v, 0.75 * d0, 0.2, np.nan, np.nan, *normals)
         touching = r < 0.75 * d0
-        vn = (u[0] * (x[0] - x[1:]) + v[0] * (y[0] - y[1:]))[touching] / r[touching]
+        vn = (u[0] * nx + v[0] * ny)[touching]
         assert np.all(vn >= -1e-12 * speed[i]), (i, fx[i] / d0, fy[i] / d0, vn.min())
         stopped += u[0] == 0.0 and v[0] == 0.0
     assert stopped < n  # the cone is not empty: most particles keep a tangential or outward motion
+
+
+@pytest.mark.parametrize("collision_normal", ["pair", "wall"])
+def test_a_particle_sliding_along_the_floor(collision_normal):
+    """A particle 0.1 d0 above the floor's face, sliding at 1 m/s, touches the dummy ahead of it
+    (0.72 d0 away). Along the pair line that contact takes 37 % of its speed and throws it up at 0.55 m/s
+    (falling at 0.5 m/s as well, 65 %): a friction of the dummy lattice, which slowed dam-break fronts
+    at coarse d0 (README, known shortfalls). Along the face normal it keeps its speed exactly, and the
+    floor still stops it falling."""
+    from solver.operators import collisions
+
+    d0 = 0.01
+    wx, wy = np.meshgrid((np.arange(-6, 6) + 0.5) * d0, -(np.arange(4) + 0.5) * d0)
+    x, y = np.r_[0.1 * d0, wx.ravel()], np.r_[0.1 * d0, wy.ravel()]
+    kind = np.r_[FLUID, np.full(wx.size, WALL)].astype(np.int8)
+    normals = (np.empty(0), np.empty(0)) if collision_normal == "pair" else \
+        (np.r_[0.0, np.zeros(wx.size)], np.r_[0.0, np.ones(wx.size)])
+    ptr, idx = find_neighbours(x, y, 3.6 * d0, np.array([-0.1, 0.1, -0.1, 0.1]))
+    for v0, expect_u in ((0.0, 1.0), (-0.5, 1.0)):
+        u, v = np.zeros(x.size), np.zeros(x.size)
+        u[0], v[0] = 1.0, v0
+        hits = collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, u, v, 0.75 * d0, 0.2, np.nan, np.nan,
+                          *normals)
+        if collision_normal == "wall":
+            assert u[0] == expect_u and v[0] == pytest.approx(-0.2 * v0, abs=1e-15)
+            assert hits == (0 if v0 == 0.0 else 1)  # the dummy ahead, whose face normal is (0, 1)
+        else:
+            assert hits >= 1 and u[0] < 0.75
+            assert v[0] >= 0.0

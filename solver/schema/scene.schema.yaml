@@ -136,6 +136,10 @@ properties:
         description: "Density a body particle has in the PPE's Laplacian: water (the paper: the same PPE as the fluid, while the corrector moves a body particle by -(1/rho_s) grad p; a body lighter than 0.15-0.35 rho0, depending on its shape, then oscillates step to step and is thrown out of the water, see README) or own (each pair weighted by 2 rho0 / (rho_i + rho_j), consistent with the corrector; beyond the paper)."
       collision_distance: {type: number, minimum: 0, maximum: 1, default: 0.75, description: "Koshizuka's collision model against walls and bodies: a particle closer than this times d0 to a wall particle loses its approaching velocity, a fluid particle as close to a body particle exchanges a rigid-contact impulse with the body, judged against the body's rigid motion (0 turns both off; not in the paper, which is silent on wall penetration). Above 0.5 so that no particle slips between two dummies d0 apart."}
       collision_restitution: {type: number, minimum: 0, maximum: 1, default: 0.2, description: Restitution coefficient of a wall or body collision.}
+      collision_normal:
+        enum: [pair, wall]
+        default: pair
+        description: "Direction along which a particle's or a body's approach to a wall particle is removed: pair, the line from the dummy to the particle (Koshizuka's particle-particle contact; over the dummy lattice's bumps it also takes tangential velocity off a particle sliding along a wall, a friction of the lattice, see README); wall, the normal of the wall face the dummy stands behind (a flat, frictionless wall; beyond the paper)."
       max_energy_gain: {type: number, exclusiveMinimum: 0, default: 0.1, description: "A run whose mechanical energy exceeds its start value plus the tank's work by more than this times M g d (fluid mass, gravity, fill depth) is stopped as diverged: energy growing without input."}
       max_density_error: {type: number, exclusiveMinimum: 0, default: 0.5, description: "A run whose largest |rho_i / rho0 - 1| over non-surface fluid exceeds this is stopped as diverged."}
   probes:

@@ -121,15 +121,17 @@ LOB_THRESHOLD = 0.5  # arrival = first rise through 50 % of the first-impact pea
 LOB_TOL = 0.10
 
 
-LOB_WALLS = {"C1": "neumann", "exact": "hydrostatic"}
+LOB_VARIANTS = {"C1": ["numerics.wall_pressure=neumann"], "exact": ["numerics.wall_pressure=hydrostatic"],
+                "C1 flat": ["numerics.wall_pressure=neumann", "numerics.collision_normal=wall"]}
 
 
-@pytest.fixture(scope="module", params=list(LOB_WALLS))
+@pytest.fixture(scope="module", params=list(LOB_VARIANTS))
 def lobovsky_run(request):
-    """The paper's C1 wall and the exact wall condition dp/dn = rho g . n (an option beyond the paper)."""
+    """The paper's C1 wall; the exact wall condition dp/dn = rho g . n; C1 with the wall collisions along
+    the face normal (a flat wall, without the dummy lattice's friction). Both options are beyond the paper."""
     scene = load_scene(SCENES / "dambreak_lobovsky.yaml",
                        [f"numerics.d0={LOB_D0}", f"end_time={4.0 * LOB_SCALE:.4f}", "output.snapshot_times=[]",
-                        f"numerics.wall_pressure={LOB_WALLS[request.param]}"])
+                        *LOB_VARIANTS[request.param]])
     return request.param, run(scene)
 
 
@@ -149,12 +151,22 @@ LATE = ("with C1 the front reaches the wall late at d0 = 0.01: sensor 1 arrival 
         "condition dp/dn = rho g . n instead of C1's dp/dn = 0 the same run arrives at 2.56 (+5.4 %)")
 
 
+# C1 with flat wall collisions, d0 = 0.01: 2.409 / 2.456 / 3.356 (-1.0, -4.2, +15.5 %). The front is no
+# longer slowed by the dummy lattice's friction (sensor 1: +13.3 % with the pair-line collisions).
+FLAT_SPIKE = ("sensor 4's own-peak arrival is set by a spike: over five time-step sequences at d0 = 0.01 "
+              "(benchmarks/arrival_spread.py --set numerics.collision_normal=wall) it is 2.579-3.356, mean "
+              "2.933 (+1.0 %), and this run is the latest of the five (3.356, +15.5 %); through half the "
+              "experiment's peak the five give 2.642 +- 0.051 (-9.0 %)")
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("sensor", ["sensor1", "sensor3", "sensor4"])
 def test_lobovsky_peak_arrival_within_10_percent(lobovsky_run, sensor, request):
-    wall, ds = lobovsky_run
-    if wall == "C1" and sensor == "sensor1":
+    variant, ds = lobovsky_run
+    if variant == "C1" and sensor == "sensor1":
         request.applymarker(pytest.mark.xfail(strict=True, reason=LATE))
+    if variant == "C1 flat" and sensor == "sensor4":
+        request.applymarker(pytest.mark.xfail(strict=True, reason=FLAT_SPIKE))
     _assert_lobovsky_arrival(ds, sensor)
 
 

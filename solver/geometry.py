@@ -182,9 +182,12 @@ def wall_normals(scene, particles):
     """Unit normal of the wall face each wall particle stands behind, pointing into the water.
 
     ``n = (q - r) / |q - r|`` with ``q`` the nearest point of the water's boundary: for tank dummies
-    :func:`wall_face_points` (a dummy in a corner block gets the diagonal to the corner); for a baffle
-    face's dummies the nearer of their face and the part of the baffle's top on their side of the
-    mid-plane (equally near: the diagonal). 0 for fluid and body particles. The collision direction of
+    :func:`wall_face_points` (a dummy in a corner block gets the diagonal to the corner: the tank's
+    corners are concave); for a baffle face's dummies the nearer of their face and the part of the
+    baffle's top on their side of the mid-plane. A dummy equally near both stands in the baffle's
+    convex top corner, where no one direction keeps water out (a particle falling onto the top would
+    slide along a diagonal into the corner): it gets ``n = 0``, and the collision falls back to the pair
+    line there. 0 for fluid and body particles too. The collision direction of
     ``numerics.collision_normal = wall`` (:func:`solver.operators.collisions`).
     """
     x, y = particles.x, particles.y
@@ -200,10 +203,9 @@ def wall_normals(scene, particles):
         to_face = np.hypot(qx - x, qy - y)
         to_top = np.hypot(tx, ty)
         ux, uy = _unit(tx, ty)
-        tie = np.isclose(to_top, to_face, rtol=0.0, atol=1e-9 * scene["numerics"]["d0"])
-        dx, dy = _unit(nx + ux, ny + uy)
-        nx = np.where(ghost & tie, dx, np.where(ghost & (to_top < to_face), ux, nx))
-        ny = np.where(ghost & tie, dy, np.where(ghost & (to_top < to_face), uy, ny))
+        corner = ghost & np.isclose(to_top, to_face, rtol=0.0, atol=1e-9 * scene["numerics"]["d0"])
+        nx = np.where(corner, 0.0, np.where(ghost & (to_top < to_face), ux, nx))
+        ny = np.where(corner, 0.0, np.where(ghost & (to_top < to_face), uy, ny))
     wall = particles.kind == WALL
     return np.where(wall, nx, 0.0), np.where(wall, ny, 0.0)
 

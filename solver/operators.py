@@ -305,13 +305,14 @@ def _wall_contact(i, j, kind, side, x, y, d2, cut_x, cut_top, wall_nx, wall_ny):
     does not hide from it (``cut_x`` NaN without a baffle); ``(0, 0, False)`` otherwise.
 
     ``n`` is the unit vector from ``j`` to ``i`` (``numerics.collision_normal = pair``) or, when
-    ``wall_nx`` is not empty (``wall``), ``j``'s face normal ``(wall_nx[j], wall_ny[j])``."""
+    ``wall_nx`` is not empty (``wall``), ``j``'s face normal ``(wall_nx[j], wall_ny[j])`` where that is
+    not zero (a convex corner has none: the pair line)."""
     if kind[j] != WALL:
         return 0.0, 0.0, False
     if np.isfinite(cut_x) and _baffle_blocks(np.int64(i), j, x, y, side, cut_x, cut_top):
         return 0.0, 0.0, False
     nx, ny, close = _contact_normal(i, j, x, y, d2)
-    if close and wall_nx.size:
+    if close and wall_nx.size and (wall_nx[j] != 0.0 or wall_ny[j] != 0.0):
         return wall_nx[j], wall_ny[j], True
     return nx, ny, close
 

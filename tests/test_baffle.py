@@ -119,13 +119,20 @@ def test_baffle_scene_conserves_volume_and_is_never_crossed():
 
 
 def test_wall_normals_point_from_each_dummy_to_its_face(baffle_tank):
-    """``numerics.collision_normal = wall``: the tank's dummies face into the tank (a corner block's
-    diagonally), a baffle face's dummies away from the face, and its top corner's diagonally up."""
+    """``numerics.collision_normal = wall``: the tank's dummies point to their face (a corner block's
+    diagonally to the corner), a baffle face's dummies to their face, and the two dummies in the baffle's
+    convex top corners have none (their collisions keep the pair line)."""
     sim = baffle_tank[0]
     pa = sim.particles
     nx, ny = wall_normals(sim.scene, pa)
     wall = pa.kind == WALL
-    assert np.allclose(np.hypot(nx[wall], ny[wall]), 1.0, rtol=0, atol=1e-12)
+    left, right, top = baffle_faces(sim.scene["baffle"], D0)
+    top_corners = wall & (np.abs(pa.y - (top - 0.5 * D0)) < 1e-9) & (
+        ((pa.side == -1) & (np.abs(pa.x - (left + 0.5 * D0)) < 1e-9))
+        | ((pa.side == 1) & (np.abs(pa.x - (right - 0.5 * D0)) < 1e-9)))
+    assert top_corners.sum() == 2
+    assert not nx[top_corners].any() and not ny[top_corners].any()
+    assert np.allclose(np.hypot(nx[wall & ~top_corners], ny[wall & ~top_corners]), 1.0, rtol=0, atol=1e-12)
     assert not nx[~wall].any() and not ny[~wall].any()
     length, height = sim.scene["tank"]["length"], sim.scene["tank"]["height"]
     tank = wall & (pa.side == 0)
@@ -138,11 +145,35 @@ def test_wall_normals_point_from_each_dummy_to_its_face(baffle_tank):
     assert normals(tank & inside_x & (pa.y < 0)) == {(0.0, 1.0)}
     assert normals(tank & inside_y & (pa.x < 0)) == {(1.0, 0.0)}
     assert normals(tank & inside_y & (pa.x > length)) == {(-1.0, 0.0)}
-    corner = tank & (pa.x < 0) & (pa.y < 0)
-    assert np.all(nx[corner] > 0) and np.all(ny[corner] > 0)
-    left, right, top = baffle_faces(sim.scene["baffle"], D0)
+    assert normals(tank & inside_x & (pa.y > height)) == {(0.0, -1.0)}
+    for corner_x, corner_y in ((0.0, 0.0), (length, 0.0), (0.0, height), (length, height)):
+        block = tank & ((pa.x < 0) if corner_x == 0 else (pa.x > length)) & (
+            (pa.y < 0) if corner_y == 0 else (pa.y > height))
+        assert np.allclose(nx[block] * (corner_y - pa.y[block]), ny[block] * (corner_x - pa.x[block]))  # to the corner
+        assert np.all(nx[block] * (corner_x - pa.x[block]) + ny[block] * (corner_y - pa.y[block]) > 0)
     for side, face, sign in ((-1, left, -1.0), (1, right, 1.0)):
         first = wall & (pa.side == side) & (np.abs(pa.x - (face - sign * 0.5 * D0)) < 1e-9)
         assert normals(first & (pa.y > 0) & (pa.y < top - D0)) == {(sign, 0.0)}
-        top_corner = first & (np.abs(pa.y - (top - 0.5 * D0)) < 1e-9)
-        assert normals(top_corner) == {(round(sign / np.sqrt(2), 12), round(1 / np.sqrt(2), 12))}
+
+
+def test_flat_wall_collisions_keep_the_pair_line_at_the_baffle_top_corners(baffle_tank):
+    """Water falling onto the baffle's top next to its corner touches only the corner's dummy (0.72 d0
+    away). With ``collision_normal = wall`` that contact is the pair line's, which takes the approach
+    to the corner off (a diagonal face normal would let it slide into the corner)."""
+    sim, ptr, idx, _ = baffle_tank
+    pa = sim.particles
+    left, _, top = baffle_faces(sim.scene["baffle"], D0)
+    i = _particle_at(sim, left + 0.5 * D0, top + 0.5 * D0)
+    corner = int(np.flatnonzero((pa.side == -1) & (np.abs(pa.x - (left + 0.5 * D0)) < 1e-9)
+                                & (np.abs(pa.y - (top - 0.5 * D0)) < 1e-9))[0])  # the left face's stack
+    x, y = pa.x.copy(), pa.y.copy()
+    x[i], y[i] = left + 0.9 * D0, top + 0.1 * D0
+    result = {}
+    for name, normals in (("pair", (np.empty(0), np.empty(0))), ("wall", wall_normals(sim.scene, pa))):
+        u, v = np.zeros(pa.n), np.zeros(pa.n)
+        v[i] = -1.0
+        hits = collisions(ptr, idx, pa.kind, pa.side, x, y, u, v, 0.75 * D0, 0.2, *sim.cut, *normals)
+        result[name] = (hits, u[i], v[i])
+    assert result["wall"] == result["pair"]
+    hits, u, v = result["wall"]
+    assert hits == 1 and u * (x[i] - pa.x[corner]) + v * (y[i] - pa.y[corner]) > 0

@@ -118,7 +118,8 @@ def test_body_wall_collision_is_a_rigid_contact():
     assert momentum_about_contact(rigid) == pytest.approx(L0, rel=1e-12)
 
 
-def test_block_falling_flat_on_the_floor_bounces():
+@pytest.mark.parametrize("collision_normal", ["pair", "wall"])
+def test_block_falling_flat_on_the_floor_bounces(collision_normal):
     """Scene C's 26 x 3 block falling flat at 0.5 m/s, its bottom row 0.7 d0 above the floor's dummies:
     after the body-wall collisions no bottom particle approaches the floor and the block rises. (Applied
     to the particles before the rigid projection, the block kept 60 % of its approach.)"""
@@ -136,7 +137,10 @@ def test_block_falling_flat_on_the_floor_bounces():
     cx, cy = x[body].mean(), y[body].mean()
     qx, qy = x[body] - cx, y[body] - cy
     rigid = np.array([cx, cy, 0.0, -0.5, 0.0, mass[body].sum(), float(np.sum(mass[body] * (qx**2 + qy**2)))])
-    hits = body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan, *PAIR)
+    floor_normals = (np.zeros(x.size), np.where(kind == WALL, 1.0, 0.0))  # collision_normal = wall
+    normals = PAIR if collision_normal == "pair" else floor_normals
+    hits = body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan,
+                                *normals)
     assert hits > 0
     bottom = qy < qy.min() + 1e-12
     assert np.all(rigid[3] + rigid[4] * qx[bottom] >= -1e-12)

@@ -128,7 +128,8 @@ LOB_VARIANTS = {"C1": ["numerics.wall_pressure=neumann"], "exact": ["numerics.wa
 @pytest.fixture(scope="module", params=list(LOB_VARIANTS))
 def lobovsky_run(request):
     """The paper's C1 wall; the exact wall condition dp/dn = rho g . n; C1 with the wall collisions along
-    the face normal (a flat wall, without the dummy lattice's friction). Both options are beyond the paper."""
+    the face normal (a flat wall, without the dummy lattice's friction). The second and third are beyond
+    the paper."""
     scene = load_scene(SCENES / "dambreak_lobovsky.yaml",
                        [f"numerics.d0={LOB_D0}", f"end_time={4.0 * LOB_SCALE:.4f}", "output.snapshot_times=[]",
                         *LOB_VARIANTS[request.param]])

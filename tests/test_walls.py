@@ -158,8 +158,8 @@ def test_collisions_leave_no_contact_approaching_in_a_corner(collision_normal):
 @pytest.mark.parametrize("collision_normal", ["pair", "wall"])
 def test_a_particle_sliding_along_the_floor(collision_normal):
     """A particle 0.1 d0 above the floor's face, sliding at 1 m/s, touches the dummy ahead of it
-    (0.72 d0 away). Along the pair line that contact takes 37 % of its speed and throws it up at 0.55 m/s
-    (falling at 0.5 m/s as well, 65 %): a friction of the dummy lattice, which slowed dam-break fronts
+    (0.72 d0 away). Along the pair line that contact takes 37 % of its velocity along the floor and
+    throws it up at 0.55 m/s (falling at 0.5 m/s as well, 65 %): a friction of the dummy lattice, which slowed dam-break fronts
     at coarse d0 (README, known shortfalls). Along the face normal it keeps its speed exactly, and the
     floor still stops it falling."""
     from solver.operators import collisions
@@ -179,6 +179,6 @@ def test_a_particle_sliding_along_the_floor(collision_normal):
         if collision_normal == "wall":
             assert u[0] == expect_u and v[0] == pytest.approx(-0.2 * v0, abs=1e-15)
             assert hits == (0 if v0 == 0.0 else 1)  # the dummy ahead, whose face normal is (0, 1)
-        else:
-            assert hits >= 1 and u[0] < 0.75
-            assert v[0] >= 0.0
+        else:  # n = (-0.4, 0.6) / 0.72 from the dummy ahead
+            assert hits == 1
+            assert (u[0], v[0]) == pytest.approx((0.6308, 0.5538) if v0 == 0.0 else (0.3538, 0.4692), abs=1e-4)

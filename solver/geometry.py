@@ -178,6 +178,12 @@ def wall_face_points(scene, particles):
     return qx, qy
 
 
+def face_normals(scene, particles):
+    """Unit vector from each wall particle to :func:`wall_face_points` (0 for particles in the water)."""
+    qx, qy = wall_face_points(scene, particles)
+    return _unit(qx - particles.x, qy - particles.y)
+
+
 def wall_normals(scene, particles):
     """Unit normal of the wall face each wall particle stands behind, pointing into the water.
 
@@ -190,11 +196,11 @@ def wall_normals(scene, particles):
     line there. 0 for fluid and body particles too. The collision direction of
     ``numerics.collision_normal = wall`` (:func:`solver.operators.collisions`).
     """
-    x, y = particles.x, particles.y
-    qx, qy = wall_face_points(scene, particles)
-    nx, ny = _unit(qx - x, qy - y)
+    nx, ny = face_normals(scene, particles)
     ghost = particles.side != 0
     if ghost.any():
+        x, y = particles.x, particles.y
+        qx, qy = wall_face_points(scene, particles)
         cut_x, top = baffle_cut(scene)
         left, right, _ = baffle_faces(scene["baffle"], scene["numerics"]["d0"])
         lo = np.where(particles.side < 0, left, cut_x)

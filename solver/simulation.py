@@ -23,7 +23,7 @@ import numpy as np
 from . import ppe
 from .excitation import Excitation
 from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, lattice_kernel_sum, smoothing_length,
-                       wall_face_points, wall_normals)
+                       face_normals, wall_face_points, wall_normals)
 from .linsolve import make_solver
 from .neighbours import bin_particles, find_neighbours
 from .operators import (body_collisions, body_wall_collisions, collisions, divergence, interpolate, kernel_sum, pair_quantities,
@@ -89,10 +89,7 @@ class Simulation:
         self.face_x, self.face_y = wall_face_points(scene, pa)
         self.wall_normal = None  # unit normal of each dummy's face, for numerics.wall_velocity = reflect
         if scene["numerics"]["wall_velocity"] == "reflect":
-            nx, ny = self.face_x - pa.x, self.face_y - pa.y
-            norm = np.hypot(nx, ny)
-            norm[norm == 0.0] = np.inf  # fluid and body particles: n = 0
-            self.wall_normal = (nx / norm, ny / norm)
+            self.wall_normal = face_normals(scene, pa)
             self._wall_uv = (np.empty(pa.n), np.empty(pa.n))
         self.collision_normals = wall_normals(scene, pa) if num["collision_normal"] == "wall" else (np.empty(0), np.empty(0))
         self.baffle_box = baffle_faces(scene["baffle"], self.d0) if scene["baffle"] is not None else None

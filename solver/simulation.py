@@ -103,6 +103,10 @@ class Simulation:
         self.wall_rhs = {"neumann": ppe.ZERO, "dirichlet": ppe.SOURCE, "hydrostatic": ppe.HYDROSTATIC}[
             num["wall_pressure"]]
         self.divergence_weight = 1.0 - num["alpha"] if num["divergence_weight"] == "one_minus_alpha" else 1.0
+        if scene["excitation"]["water_at_rest_in"] == "lab":
+            pa.u[self.mobile] = -self.excitation.velocity(0.0)
+            if self.body is not None:
+                self.body.project(pa.u[self.body_mask], pa.v[self.body_mask])
         self.t = 0.0
         self.n_steps = 0
         self.tank_work = 0.0

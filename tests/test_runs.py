@@ -162,3 +162,18 @@ def test_snapshot_density_belongs_to_its_positions():
     sim.particles.x[:] = ds.particle_x.values[-1]
     sim.particles.y[:] = ds.particle_y.values[-1]
     np.testing.assert_allclose(ds.particle_rho.values[-1], sim.summation_density(), rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("motion, start, expected", [
+    ("{type: sine, amplitude: 0.004, omega: 7.4}", "lab", -0.004 * 7.4),  # at rest in the lab: -X'(0) in the tank
+    ("{type: sine, amplitude: 0.004, omega: 7.4}", "tank", 0.0),
+    ("{type: one_minus_cos, amplitude: 0.005, omega: 6.85}", "lab", 0.0),  # X'(0) = 0: both starts agree
+])
+def test_water_starts_at_rest_in_the_frame_asked(motion, start, expected):
+    scene = load_scene(SCENES / "C_floating_body.yaml", [
+        "numerics.d0=0.02", f"excitation={motion}", f"excitation.water_at_rest_in={start}"])
+    sim = Simulation(scene)
+    np.testing.assert_array_equal(sim.particles.u[sim.mobile], expected)  # water and body
+    assert np.all(sim.particles.u[sim.wall] == 0) and np.all(sim.particles.v == 0)
+    assert sim.body.velocity[0] == pytest.approx(expected, abs=1e-15)  # the rigid projection's round-off
+    assert sim.body.omega == pytest.approx(0.0, abs=1e-12)

@@ -55,6 +55,15 @@ properties:
       amplitude: {type: number, default: 0.0, description: A (m).}
       omega: {type: number, minimum: 0, default: 0.0, description: w (rad s-1).}
       file: {type: [string, "null"], default: null, description: "csv: file with columns time_s, x_m (monotonic time), relative to the scene file."}
+      water_at_rest_in:
+        enum: [tank, lab]
+        default: tank
+        description: >
+          Frame in which the water (and a body) is at rest at t = 0 (not in the paper). tank: it moves
+          with the tank, as if the tank had been moving at X'(0) before the start. lab: it is at rest in the
+          laboratory while the tank starts at X'(0) (an impulsive start, as a tank at rest in the lab that
+          then follows X = A sin(w t)): in the tank frame every particle starts at -X'(0) e_x. The two
+          differ only when X'(0) is not 0 (sine, or a csv whose motion is under way at t = 0).
   body:
     type: [object, "null"]
     default: null

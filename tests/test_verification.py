@@ -1,8 +1,13 @@
-"""Verification against exact references: hydrostatics and the first sloshing mode (marked slow)."""
+"""Verification against exact references: hydrostatics, the first sloshing mode and forced sway by
+linear theory (marked slow)."""
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid
 
 from solver import load_scene, run
+from solver.excitation import Excitation
+from solver.linear_theory import mode_frequency, sway_elevation
+from solver.particles import FLUID
 
 from conftest import SCENES
 
@@ -54,11 +59,6 @@ def test_hydrostatic_particles_at_rest(hydrostatic, request):
     assert float(hydrostatic.max_speed[-1]) < 0.01 * np.sqrt(G * DEPTH)
 
 
-def first_mode_period(length, depth):
-    k = np.pi / length
-    return 2 * np.pi / np.sqrt(G * k * np.tanh(k * depth))
-
-
 def zero_crossing_period(t, signal):
     s = signal - signal.mean()
     up = np.flatnonzero((s[:-1] < 0) & (s[1:] >= 0))
@@ -76,12 +76,46 @@ def free_oscillation_period(d0):
     return zero_crossing_period(ds.time.values, ds.elevation.sel(gauge="left").values)
 
 
-def test_first_mode_period_of_linear_theory():
-    assert first_mode_period(0.6, DEPTH) == pytest.approx(0.9154, abs=1e-4)
-
-
 def test_free_oscillation_period_within_3_percent():
     """Measured: +4.6 % at d0 = 0.01, +0.23 % at d0 = 0.005 (two periods, zero up-crossings)."""
     period = free_oscillation_period(0.005)
-    exact = first_mode_period(0.6, DEPTH)
+    exact = 2 * np.pi / mode_frequency(1, 0.6, DEPTH)
     assert abs(period / exact - 1) < 0.03, f"period {period:.4f} s against {exact:.4f} s"
+
+
+SWAY = {"type": "sine", "amplitude": 0.003, "omega": 4.8, "file": None}  # 0.7 w1: off resonance, k zeta ~ 0.03
+
+
+def water_centre_theory(times, start, length=0.6):
+    """Linear theory's horizontal centre of the water, x_c - L/2 = (1 / (L d)) int zeta (x - L/2) dx (m)."""
+    xs = np.linspace(0.0, length, 4001)
+    zeta = sway_elevation(Excitation(SWAY), length, DEPTH, xs, times, start)
+    return trapezoid(zeta * (xs - length / 2), xs, axis=1) / (length * DEPTH)
+
+
+@pytest.fixture(scope="module", params=["tank", "lab"])
+def forced_sway(request):
+    times = [round(0.05 * k, 2) for k in range(1, 41)]
+    motion = ", ".join(f"{k}: {v}" for k, v in SWAY.items() if v is not None)
+    ds = run(load_scene(SCENES / "hydrostatic.yaml", [
+        "numerics.d0=0.005", "end_time=2.0", "numerics.linear_solver=amg_pcg", "probes.pressure=[]",
+        f"excitation={{{motion}, water_at_rest_in: {request.param}}}", f"output.snapshot_times={times}"]))
+    assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
+    fluid = ds.particle_kind.values == FLUID
+    return request.param, ds.snapshot_time.values, ds.particle_x.values[:, fluid].mean(axis=1) - 0.3
+
+
+def test_forced_sway_moves_the_water_as_linear_theory(forced_sway):
+    """The tank frame's inertial force and the start condition, through the water's centre of mass (an
+    integral, blind to the surface particles' hopping, which swamps a gauge at this amplitude).
+    Measured over the 2 s: 4.9 % (tank) and 3.2 % (lab) rms of the largest excursion (2.3 and 3.3 mm),
+    and 24 % and 32 % against the other start's theory; allowed 10 %, the first mode's +0.23 % period
+    error at d0 = 0.005 alone shifting the phase by 3 % over 2 s."""
+    start, t, xc = forced_sway
+    for theory in ("tank", "lab"):
+        lin = water_centre_theory(t, theory)
+        rms = np.sqrt(np.mean((xc - lin) ** 2)) / np.abs(lin).max()
+        if theory == start:
+            assert rms < 0.10, f"water at rest in the {start} frame: {rms:.1%} from linear theory"
+        else:
+            assert rms > 0.20, f"the run cannot tell the {start} start from the {theory} start ({rms:.1%})"

@@ -7,16 +7,14 @@
 #   w = 1.231 w1 = 2.0949 rad/s (w1 = sqrt(g k tanh(k h)), k = pi / L, = 1.7018 rad/s, g = 9.81).
 # Assumed: tank height 0.2 m (unknown for the experiment; PySPH's value); the gauge is the solver's
 #   kernel-fraction gauge at x = 0.05 m (>= 3 h from the wall for d0 <= 0.0138 m).
-# Initial state (differs from PySPH): the solver starts the water at rest in the TANK frame, i.e.
-#   moving with the tank (X'(0) = A w = 0.147 m/s); PySPH starts it at rest in the lab frame, a relative
-#   velocity of -A w. The schema has no initial-velocity option. The data window t/T = 8.5-11 is
-#   compared after ~8 periods, so the start transient is expected to have largely, not necessarily
-#   fully, decayed; check the phase before drawing conclusions.
+# Initial state: the water at rest in the laboratory while the tank starts at X'(0) = A w = 0.147 m/s
+#   (excitation.water_at_rest_in = lab, as PySPH starts it; the solver's default, tank, starts the
+#   water moving with the tank). By the data window t/T = 8.5-11 the two starts give the same bores
+#   within 0.007 T in arrival and 0.002-0.007 m in crest (benchmarks/bouscasse_sway.py, README).
 # Resolution: h = 0.03 m of water needs d0 <= 0.005 m for 6 particle layers (the default here).
-# Cost (estimated, not yet run to the end) at d0 = 0.005: 1,200 water + 1,984 wall particles; end_time 33.5 s (t/T = 11.17) is
-#   33,500 steps at dt_max = 1e-3 s (bore speeds ~ sqrt(g h) ~ 0.5-1 m/s keep CFL dt ~ 1.2-2.4 ms
-#   above it), i.e. roughly 6-10 minutes at ~60-100 steps/s. d0 = 0.0025 (12 layers): 4,800 water + 3,904 wall,
-#   ~1 hour. d0 = 0.01 gives only 3 layers (not meaningful beyond a smoke test).
+# Cost (measured, d0 = 0.005, jacobi_pcg, beside other runs): 1,200 water + 1,984 wall particles,
+#   33,500 steps at dt_max = 1e-3 s, 545-914 s. d0 = 0.0025 (12 layers): 4,800 water + 3,904 wall.
+#   d0 = 0.01 gives only 3 layers (not meaningful beyond a smoke test).
 name: bouscasse_sway
 description: >
   Shallow-water sway sloshing after Bouscasse et al. (2013), series 5: 1 m tank (0.2 m high,
@@ -25,7 +23,7 @@ references: "doi:10.1515/ijnsns-2012-0100"
 end_time: 33.5
 tank: {length: 1.0, height: 0.2}
 fluid: {fill_depth: 0.03}
-excitation: {type: sine, amplitude: 0.07, omega: 2.0949}
+excitation: {type: sine, amplitude: 0.07, omega: 2.0949, water_at_rest_in: lab}
 numerics: {d0: 0.005}
 probes:
   elevation: [{name: gauge, x: 0.05}]

@@ -177,3 +177,18 @@ def test_water_starts_at_rest_in_the_frame_asked(motion, start, expected):
     assert np.all(sim.particles.u[sim.wall] == 0) and np.all(sim.particles.v == 0)
     assert sim.body.velocity[0] == pytest.approx(expected, abs=1e-15)  # the rigid projection's round-off
     assert sim.body.omega == pytest.approx(0.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("gradient, status", [("plain", "diverged"), ("corrected", "completed")])
+def test_thin_layer_start_up(gradient, status):
+    """The 5 % fill of the stability study (3 layers): with the paper's plain gradient the surface row,
+    held by half the gradient it needs, falls onto the one below, the whole surface loses its p = 0
+    flag within a step or two and the nearly singular PPE throws the water up (0.061 s, README
+    stability section); the corrected surface gradient holds the row up (5 s measured)."""
+    ds = run(load_scene(SCENES / "E_free_sloshing.yaml", [
+        "fluid.fill_depth=0.03", "excitation.omega=2.829", "end_time=0.3", "output.snapshot_times=[]",
+        f"numerics.free_surface_gradient={gradient}"]))
+    assert ds.attrs["status"] == status, ds.attrs["status_reason"]
+    if status == "diverged":
+        assert "energy" in ds.attrs["status_reason"]
+        assert ds.n_free_surface.values[0] == 60 and ds.n_free_surface.values[-1] < 10

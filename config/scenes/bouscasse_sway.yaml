@@ -13,7 +13,9 @@
 #   within 0.007 T in arrival and 0.002-0.007 m in crest (benchmarks/bouscasse_sway.py, README).
 # Resolution: h = 0.03 m of water needs d0 <= 0.005 m for 6 particle layers (the default here).
 # Cost (measured, d0 = 0.005, jacobi_pcg, beside other runs): 1,200 water + 1,984 wall particles,
-#   33,500 steps at dt_max = 1e-3 s, 545-914 s. d0 = 0.0025 (12 layers): 4,800 water + 3,904 wall.
+#   33,500 steps at dt_max = 1e-3 s, 545-914 s. d0 = 0.0025 (12 layers): 4,800 water + 3,904 wall;
+#   it diverges at 0.039 s with dt_max = 1e-3 (the surface row's collapse, README stability section):
+#   set numerics.dt_max = 5e-4 (67,000 steps) or numerics.free_surface_gradient = corrected.
 #   d0 = 0.01 gives only 3 layers (not meaningful beyond a smoke test).
 name: bouscasse_sway
 description: >

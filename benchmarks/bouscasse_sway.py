@@ -17,7 +17,7 @@ import numpy as np
 import xarray as xr
 
 from solver import load_scene, run
-from solver.validation import load_reference
+from solver.validation import arrival_time, load_reference
 
 SCENE = "config/scenes/bouscasse_sway.yaml"
 PERIOD = 2.0 * np.pi / 2.0949  # s
@@ -25,21 +25,13 @@ LEVEL = 0.02  # m: the bore arrival level, half the experiment's crest of 0.056-
 BORES = [(8.5, 9.5), (9.5, 10.5), (10.5, 11.0)]  # t / T windows, each holding one bore at the gauge
 
 
-def rise_through(t, eta, level):
-    """First time ``eta`` rises through ``level`` (linear interpolation); NaN if it never does."""
-    above = eta >= level
-    k = int(np.argmax(above))
-    if not above.any() or k == 0:
-        return np.nan
-    return t[k - 1] + (t[k] - t[k - 1]) * (level - eta[k - 1]) / (eta[k] - eta[k - 1])
-
-
 def bores(t, eta):
     """``[(arrival t / T, crest m), ...]`` of the bores in :data:`BORES`."""
     out = []
     for lo, hi in BORES:
         keep = (t / PERIOD >= lo) & (t / PERIOD < hi)
-        out.append((rise_through(t[keep], eta[keep], LEVEL) / PERIOD, float(eta[keep].max())))
+        rise = arrival_time(t, eta, t_window=(lo * PERIOD, hi * PERIOD), level=LEVEL)
+        out.append((rise / PERIOD, float(eta[keep].max())))
     return out
 
 

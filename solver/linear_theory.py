@@ -35,8 +35,8 @@ def sway_elevation(excitation, length, depth, x, times, water_at_rest_in="tank",
 
     m = np.arange(1, modes + 1, 2)
     k = m * np.pi / length
-    w2 = g * k * np.tanh(k * depth)
-    c = 4.0 * length * k * np.tanh(k * depth) / (m * np.pi) ** 2
+    w2 = mode_frequency(m, length, depth, g) ** 2
+    c = 4.0 * length * w2 / (g * (m * np.pi) ** 2)  # 4 L k_m tanh(k_m d) / (m pi)^2
     rate0 = c * excitation.velocity(0.0) if water_at_rest_in == "lab" else np.zeros(m.size)
 
     def rhs(t, state):

@@ -10,7 +10,7 @@
 # Initial state: the water at rest in the laboratory while the tank starts at X'(0) = A w = 0.147 m/s
 #   (excitation.water_at_rest_in = lab, as PySPH starts it; the solver's default, tank, starts the
 #   water moving with the tank). By the data window t/T = 8.5-11 the two starts give the same bores
-#   within 0.007 T in arrival and 0.002-0.007 m in crest (benchmarks/bouscasse_sway.py, README).
+#   within 0.007 T in arrival and 0.007 m in crest (benchmarks/bouscasse_sway.py, README).
 # Resolution: h = 0.03 m of water needs d0 <= 0.005 m for 6 particle layers (the default here).
 # Cost (measured, d0 = 0.005, jacobi_pcg, beside other runs): 1,200 water + 1,984 wall particles,
 #   33,500 steps at dt_max = 1e-3 s, 545-914 s. d0 = 0.0025 (12 layers): 4,800 water + 3,904 wall;

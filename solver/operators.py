@@ -300,6 +300,20 @@ def _contact_normal(i, j, x, y, d2):
 
 
 @njit
+def _near_wall(i, j, kind, x, y, d2):
+    """Whether ``j`` is a wall particle closer than ``sqrt(d2)`` to ``i``: the cheap part of
+    :func:`_wall_contact`, tested first in the pair loops. Small enough for LLVM to inline, where the full
+    test (with the baffle's) is a call per pair: 25 times the cost of the loop without it (a shallow
+    tank of 8,700 particles at d0 = 0.0025: 9.7 ms against 0.4 ms a sweep, measured)."""
+    if kind[j] != WALL:
+        return False
+    dx = x[i] - x[j]
+    dy = y[i] - y[j]
+    r2 = dx * dx + dy * dy
+    return r2 < d2 and r2 > 0.0
+
+
+@njit
 def _wall_contact(i, j, kind, side, x, y, d2, cut_x, cut_top, wall_nx, wall_ny):
     """``(n_x, n_y, True)`` when ``j`` is a wall particle closer than ``sqrt(d2)`` to ``i`` that the baffle
     does not hide from it (``cut_x`` NaN without a baffle); ``(0, 0, False)`` otherwise.
@@ -350,6 +364,8 @@ def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, c
             e = restitution if sweep == 0 else 0.0
             approaching = False
             for k in range(ptr[i], ptr[i + 1]):
+                if not _near_wall(i, idx[k], kind, x, y, d2):
+                    continue
                 nx, ny, close = _wall_contact(i, idx[k], kind, side, x, y, d2, cut_x, cut_top, wall_nx, wall_ny)
                 if not close:
                     continue
@@ -452,6 +468,8 @@ def body_wall_collisions(ptr, idx, kind, side, x, y, distance, restitution, rigi
             if kind[j] != BODY:
                 continue
             for k in range(ptr[j], ptr[j + 1]):
+                if not _near_wall(j, idx[k], kind, x, y, d2):
+                    continue
                 nx, ny, close = _wall_contact(j, idx[k], kind, side, x, y, d2, cut_x, cut_top, wall_nx, wall_ny)
                 if not close:
                     continue

@@ -19,7 +19,7 @@ study: setup
 	snakemake --profile profiles/default
 
 test: setup
-	$(PYTHON) -m pytest
+	$(PYTHON) -m pytest -n 2 --dist loadfile
 
 bench: setup
 	$(PYTHON) benchmarks/bench_step.py

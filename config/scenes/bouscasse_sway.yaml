@@ -15,7 +15,9 @@
 # Cost (measured, d0 = 0.005, jacobi_pcg, beside other runs): 1,200 water + 1,984 wall particles,
 #   33,500 steps at dt_max = 1e-3 s, 545-914 s. d0 = 0.0025 (12 layers): 4,800 water + 3,904 wall;
 #   it diverges at 0.039 s with dt_max = 1e-3 (the surface row's collapse, README stability section):
-#   set numerics.dt_max = 5e-4 (67,000 steps) or numerics.free_surface_gradient = corrected.
+#   set numerics.dt_max = 5e-4 (measured with amg_pcg: 70,774 steps, 6,131 s beside other jobs;
+#   bores 0.01-0.02 T earlier and crests 0.003-0.006 m higher than at 0.005, README) or
+#   numerics.free_surface_gradient = corrected.
 #   d0 = 0.01 gives only 3 layers (not meaningful beyond a smoke test).
 name: bouscasse_sway
 description: >

@@ -13,6 +13,7 @@ from conftest import SCENES
 
 pytestmark = pytest.mark.slow
 RHO0, G, DEPTH = 1000.0, 9.81, 0.3
+LENGTH = 0.6  # the hydrostatic scene's tank (m)
 
 
 # The paper's scheme (C1, as the issue states the check) and the quietest combination of options beyond
@@ -79,14 +80,14 @@ def free_oscillation_period(d0):
 def test_free_oscillation_period_within_3_percent():
     """Measured: +4.6 % at d0 = 0.01, +0.23 % at d0 = 0.005 (two periods, zero up-crossings)."""
     period = free_oscillation_period(0.005)
-    exact = 2 * np.pi / mode_frequency(1, 0.6, DEPTH)
+    exact = 2 * np.pi / mode_frequency(1, LENGTH, DEPTH)
     assert abs(period / exact - 1) < 0.03, f"period {period:.4f} s against {exact:.4f} s"
 
 
 SWAY = {"type": "sine", "amplitude": 0.003, "omega": 4.8, "file": None}  # 0.7 w1: off resonance, k zeta ~ 0.03
 
 
-def water_centre_theory(times, start, length=0.6):
+def water_centre_theory(times, start, length=LENGTH):
     """Linear theory's horizontal centre of the water, x_c - L/2 = (1 / (L d)) int zeta (x - L/2) dx (m)."""
     xs = np.linspace(0.0, length, 4001)
     zeta = sway_elevation(Excitation(SWAY), length, DEPTH, xs, times, start)
@@ -102,7 +103,7 @@ def forced_sway(request):
         f"excitation={{{motion}, water_at_rest_in: {request.param}}}", f"output.snapshot_times={times}"]))
     assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
     fluid = ds.particle_kind.values == FLUID
-    return request.param, ds.snapshot_time.values, ds.particle_x.values[:, fluid].mean(axis=1) - 0.3
+    return request.param, ds.snapshot_time.values, ds.particle_x.values[:, fluid].mean(axis=1) - LENGTH / 2
 
 
 def test_forced_sway_moves_the_water_as_linear_theory(forced_sway):

@@ -50,3 +50,22 @@ def dw_dr(r, h):
         if q < 1.0:
             a -= 75.0 * (1.0 - q) ** 4
     return normalisation(h) * a / h
+
+
+@njit
+def w_and_dw_dr(r, h):
+    """``(W(r, h), dW/dr)`` together, for the pair loop: the same values, bit for bit, as :func:`w`
+    and :func:`dw_dr`, with ``q`` and the normalisation computed once."""
+    q = r / h
+    if q >= 3.0:
+        return 0.0, 0.0
+    a = (3.0 - q) ** 5
+    da = -5.0 * (3.0 - q) ** 4
+    if q < 2.0:
+        a -= 6.0 * (2.0 - q) ** 5
+        da += 30.0 * (2.0 - q) ** 4
+        if q < 1.0:
+            a += 15.0 * (1.0 - q) ** 5
+            da -= 75.0 * (1.0 - q) ** 4
+    sigma = normalisation(h)
+    return sigma * a, sigma * da / h

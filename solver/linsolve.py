@@ -17,18 +17,7 @@ import scipy.linalg
 import scipy.sparse
 import scipy.sparse.linalg
 
-from .jit import njit, parallel_njit
-
-
-def unsigned(index):
-    """A zero-copy ``uint64`` view of a non-negative ``int64`` index array (CSR ``ptr`` or ``cols``).
-
-    numba must allow for negative indices on signed integers (Python's wraparound: a shift, a mask
-    and an add per access); through unsigned ones the CSR loops skip that and run about twice as fast,
-    to the same bits (matrix-vector product, 305,633 entries, one thread: 0.38 -> 0.19 ms). Every CSR
-    kernel here is handed such views.
-    """
-    return np.ascontiguousarray(index, dtype=np.int64).view(np.uint64)
+from .jit import njit, parallel_njit, unsigned
 
 
 @dataclass

@@ -9,7 +9,7 @@ over it, is the same whatever the thread count.
 import numpy as np
 import numba
 
-from .jit import njit, parallel_njit
+from .jit import njit, parallel_njit, unsigned
 
 
 @njit
@@ -66,16 +66,20 @@ def _scan(x, y, radius, ncx, ncy, cell_of, cell_start, cell_particles, ptr, idx,
 
 
 def find_neighbours(x, y, radius, box):
-    """Neighbour lists of all particles within ``radius`` (self included), as ``(ptr, idx)``."""
+    """Neighbour lists of all particles within ``radius`` (self included), as ``(ptr, idx)``.
+
+    Both are :func:`solver.jit.unsigned` views: the pair loops over them then index without
+    numba's negative-index wraparound (same bits, fewer instructions per pair).
+    """
     ncx, ncy, cell_of, cell_start, cell_particles = bin_particles(x, y, np.asarray(box, np.float64), radius)
-    grid = (ncx, ncy, cell_of, cell_start, cell_particles)
     counts = np.empty(x.size, np.int64)
     ptr = np.zeros(x.size + 1, np.int64)
+    grid = (ncx, ncy, cell_of, unsigned(cell_start), unsigned(cell_particles))
     _scan(x, y, radius, *grid, ptr, np.empty(0, np.int64), counts, False)
     np.cumsum(counts, out=ptr[1:])
     idx = np.empty(ptr[-1], np.int64)
     _scan(x, y, radius, *grid, ptr, idx, counts, True)
-    return ptr, idx
+    return unsigned(ptr), unsigned(idx)
 
 
 def brute_force_neighbours(x, y, radius):

@@ -8,7 +8,7 @@ import numba
 import numpy as np
 
 from .jit import njit, parallel_njit
-from .kernels import dw_dr, w
+from .kernels import w, w_and_dw_dr
 from .particles import BODY, FLUID, WALL
 
 
@@ -74,9 +74,8 @@ def pair_quantities(ptr, idx, x, y, h, eta2, kind, side, cut_x, cut_top):
                 gy[k] = 0.0
                 lapf[k] = 0.0
                 continue
-            wij[k] = w(r, h)
+            wij[k], dwdr = w_and_dw_dr(r, h)
             if r > 0.0:
-                dwdr = dw_dr(r, h)
                 gx[k] = dwdr * dx / r
                 gy[k] = dwdr * dy / r
                 lapf[k] = dwdr * r / (r2 + eta2)

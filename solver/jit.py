@@ -34,6 +34,16 @@ def unsigned(index):
     return np.ascontiguousarray(index, dtype=np.int64).view(np.uint64)
 
 
+def columns(index):
+    """A column or neighbour index array as ``uint32`` (a copy unless it is one already).
+
+    Unsigned for the reason of :func:`unsigned`, and half the bytes of ``int64``, so a pressure matrix
+    streams 12 bytes an entry instead of 16 (Jacobi-PCG at d0 = 0.005 on one thread: solve 60 -> 49-53
+    ms a step). The pressure matrix and the neighbour lists are built as such; up to 4.29e9 particles.
+    """
+    return np.ascontiguousarray(index, dtype=np.uint32)
+
+
 def jit_attributes():
     """The JIT settings as flat netCDF attributes."""
     return {

@@ -17,7 +17,7 @@ import scipy.linalg
 import scipy.sparse
 import scipy.sparse.linalg
 
-from .jit import njit, parallel_njit, unsigned
+from .jit import columns, njit, parallel_njit, unsigned
 
 
 @dataclass
@@ -96,7 +96,7 @@ class JacobiPCG:
 
     def solve(self, rowptr, cols, vals, b, x0):
         x = x0.copy()
-        it, res = jacobi_pcg(unsigned(rowptr), unsigned(cols), vals, b, x, self.tol, self.max_iter)
+        it, res = jacobi_pcg(unsigned(rowptr), columns(cols), vals, b, x, self.tol, self.max_iter)
         return SolveResult(x, int(it), float(res), bool(res <= self.tol))
 
 
@@ -293,7 +293,7 @@ def _gather_rows(ptr, cols, vals, rows):
     out_ptr = np.zeros(rows.size + 1, np.int64)
     for r in range(rows.size):
         out_ptr[r + 1] = out_ptr[r] + ptr[rows[r] + 1] - ptr[rows[r]]
-    out_cols = np.empty(out_ptr[-1], np.int64)
+    out_cols = np.empty(out_ptr[-1], cols.dtype)
     out_vals = np.empty(out_ptr[-1])
     for r in range(rows.size):
         start = ptr[rows[r]]
@@ -310,12 +310,12 @@ def _blocks(ptr, cols, blocks):
 
 
 def _plain_csr(matrix):
-    """``(ptr, cols, vals)`` of a scipy sparse matrix, :func:`unsigned` indices, sorted, explicit zeros
-    dropped."""
+    """``(ptr, cols, vals)`` of a scipy sparse matrix (:func:`~solver.jit.unsigned` ``ptr``,
+    :func:`~solver.jit.columns`), sorted, explicit zeros dropped."""
     matrix = scipy.sparse.csr_matrix(matrix)
     matrix.eliminate_zeros()
     matrix.sort_indices()
-    return (unsigned(matrix.indptr), unsigned(matrix.indices), np.ascontiguousarray(matrix.data, dtype=np.float64))
+    return unsigned(matrix.indptr), columns(matrix.indices), np.ascontiguousarray(matrix.data, dtype=np.float64)
 
 
 class AmgPCG:
@@ -389,13 +389,13 @@ class AmgPCG:
         if h is None or self._age >= self.reuse or h["n_total"] != n_total:
             self._setup(rowptr, cols, vals, unknowns, n_total)
             h = self._hierarchy
-        rowptr, cols = unsigned(rowptr), unsigned(cols)
+        rowptr, cols = unsigned(rowptr), columns(cols)
         diag = np.empty(unknowns.size)
         _diagonal(rowptr, cols, vals, diag)
         a = [(rowptr, cols, vals)] + h["a"]
         blocks = [_blocks(rowptr, cols, self.blocks)] + h["blocks"]
         p0_ptr, p0_cols, p0_vals = _gather_rows(*h["p0"], unknowns)
-        p0 = unsigned(p0_ptr), unsigned(p0_cols), p0_vals
+        p0 = unsigned(p0_ptr), columns(p0_cols), p0_vals
         p = [p0] + h["p"]
         r = [_plain_csr(_csr(*p0, h["n_coarse"]).T)] + h["r"]
         xs, bs, rs = (tuple(np.zeros(m) for m in [unknowns.size] + h["sizes"]) for _ in range(3))

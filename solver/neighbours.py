@@ -68,18 +68,20 @@ def _scan(x, y, radius, ncx, ncy, cell_of, cell_start, cell_particles, ptr, idx,
 def find_neighbours(x, y, radius, box):
     """Neighbour lists of all particles within ``radius`` (self included), as ``(ptr, idx)``.
 
-    Both are :func:`solver.jit.unsigned` views: the pair loops over them then index without
-    numba's negative-index wraparound (same bits, fewer instructions per pair).
+    ``idx`` is ``uint32`` (:func:`solver.jit.columns`); hand the pair kernels ``unsigned(ptr)``
+    (:func:`solver.jit.unsigned`), as the simulation does, and they index without numba's
+    negative-index wraparound (the same bits, fewer instructions and bytes per pair). ``ptr`` itself
+    stays ``int64``, which NumPy arithmetic expects (``np.arange`` of two ``uint64`` is float).
     """
     ncx, ncy, cell_of, cell_start, cell_particles = bin_particles(x, y, np.asarray(box, np.float64), radius)
     counts = np.empty(x.size, np.int64)
     ptr = np.zeros(x.size + 1, np.int64)
     grid = (ncx, ncy, cell_of, unsigned(cell_start), unsigned(cell_particles))
-    _scan(x, y, radius, *grid, ptr, np.empty(0, np.int64), counts, False)
+    _scan(x, y, radius, *grid, ptr, np.empty(0, np.uint32), counts, False)
     np.cumsum(counts, out=ptr[1:])
-    idx = np.empty(ptr[-1], np.int64)
+    idx = np.empty(ptr[-1], np.uint32)  # solver.jit.columns
     _scan(x, y, radius, *grid, ptr, idx, counts, True)
-    return unsigned(ptr), unsigned(idx)
+    return ptr, idx
 
 
 def brute_force_neighbours(x, y, radius):

@@ -97,7 +97,7 @@ def assemble(ptr, idx, lapf, role, rhs_type, source, volume, x, y, rho0, g_eff, 
     _row_counts(ptr, idx, lapf, role, counts)
     rowptr = np.zeros(unknowns.size + 1, np.int64)
     np.cumsum(counts[unknowns], out=rowptr[1:])
-    cols = np.empty(rowptr[-1], np.int64)
+    cols = np.empty(rowptr[-1], np.uint32)  # solver.jit.columns
     vals = np.empty(rowptr[-1])
     b = np.empty(unknowns.size)
     _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, rho0,

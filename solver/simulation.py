@@ -24,6 +24,7 @@ from . import ppe
 from .excitation import Excitation
 from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, lattice_kernel_sum, smoothing_length,
                        face_normals, wall_face_points, wall_normals)
+from .jit import unsigned
 from .linsolve import make_solver
 from .neighbours import bin_particles, find_neighbours
 from .operators import (body_collisions, body_wall_collisions, collisions, divergence, interpolate, kernel_sum, pair_quantities,
@@ -196,7 +197,7 @@ class Simulation:
         num = self.scene["numerics"]
         clock = wallclock.perf_counter()
         self._check_finite()
-        ptr, idx = find_neighbours(pa.x, pa.y, self.radius, self.box)
+        ptr, idx = self.neighbours()
         wij, gx, gy, lapf = pair_quantities(ptr, idx, pa.x, pa.y, self.h, self.eta2, pa.kind, pa.side, *self.cut)
         clock = self._tick("neighbours", clock)
 
@@ -286,11 +287,18 @@ class Simulation:
         self._tick("rest", clock)
         return self.last
 
+    def neighbours(self):
+        """The neighbour lists ``(ptr, idx)`` of the current positions, ``ptr`` as the pair kernels
+        take it (:func:`solver.jit.unsigned`)."""
+        pa = self.particles
+        ptr, idx = find_neighbours(pa.x, pa.y, self.radius, self.box)
+        return unsigned(ptr), idx
+
     def summation_density(self):
         """``rho0 sigma_i / sigma_0`` at the particles' current positions (kg m-3). A step's own density
         is that of the positions it starts from; this is the one after its move, for snapshots."""
         pa = self.particles
-        ptr, idx = find_neighbours(pa.x, pa.y, self.radius, self.box)
+        ptr, idx = self.neighbours()
         wij = pair_quantities(ptr, idx, pa.x, pa.y, self.h, self.eta2, pa.kind, pa.side, *self.cut)[0]
         return self.rho0 * kernel_sum(ptr, wij) / self.sigma0
 

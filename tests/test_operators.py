@@ -12,8 +12,9 @@ import scipy.sparse.linalg
 
 from solver import ppe
 from solver.geometry import lattice_kernel_sum
+from solver.jit import unsigned
 from solver.kernels import w
-from solver.linsolve import SOLVERS, AmgPCG, _vcycle, make_solver
+from solver.linsolve import SOLVERS, AmgPCG, _vcycle, jacobi_pcg, make_solver
 from solver.neighbours import find_neighbours
 from solver.operators import divergence, kernel_sum, pair_quantities, pressure_acceleration
 from solver.particles import FLUID
@@ -197,3 +198,29 @@ def test_amg_pcg_is_reproducible(lattice):
     first, second = (make_solver("amg_pcg", 1e-9, 5000).solve(rowptr, cols, vals, b, np.zeros_like(b))
                      for _ in range(2))
     np.testing.assert_array_equal(first.x, second.x)
+
+
+def test_index_dtypes_do_not_change_a_bit(lattice):
+    """The kernels get unsigned views of the index arrays for speed (solver.jit); signed int64 ones,
+    as a user might pass, must give the same numbers to the last bit."""
+    x, y, ptr, idx = lattice["x"], lattice["y"], lattice["ptr"], lattice["idx"]
+    args = (x, y, H, 1e-4 * H * H, np.zeros(x.size, np.int8), np.zeros(x.size, np.int8), np.nan, np.nan)
+    fast = pair_quantities(unsigned(ptr), idx, *args)
+    plain = pair_quantities(ptr.astype(np.int64), idx.astype(np.int64), *args)
+    for a, b in zip(fast, plain):
+        assert np.array_equal(a, b)
+    rowptr, cols, vals, b, _ = _system(lattice, seed=3)
+    solved = make_solver("jacobi_pcg", 1e-9, 5000).solve(rowptr, cols, vals, b, np.zeros_like(b)).x
+    signed = np.zeros_like(b)
+    jacobi_pcg(rowptr.astype(np.int64), cols.astype(np.int64), vals, b, signed, 1e-9, 5000)
+    assert np.array_equal(solved, signed)
+
+
+def test_public_index_arrays_are_numpy_safe(lattice):
+    """``ptr`` stays int64 (NumPy makes ``np.arange`` of two uint64 a float array); neighbour and
+    column indices are uint32, which mixes with Python and int64 integers as integers."""
+    rowptr, cols, *_ = _system(lattice)
+    assert lattice["ptr"].dtype == np.int64 and rowptr.dtype == np.int64
+    assert lattice["idx"].dtype == np.uint32 and cols.dtype == np.uint32
+    k = np.arange(lattice["ptr"][5], lattice["ptr"][6])
+    assert k.dtype.kind == "i" and lattice["idx"][k].dtype == np.uint32

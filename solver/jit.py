@@ -24,12 +24,13 @@ def parallel_njit(func):
 
 
 def unsigned(index):
-    """A zero-copy ``uint64`` view of a non-negative ``int64`` index array (CSR ``ptr`` or ``cols``).
+    """A zero-copy ``uint64`` view of a non-negative ``int64`` index array (a CSR ``ptr``, a cell list).
 
     numba must allow for negative indices on signed integers (Python's wraparound: a shift, a mask
     and an add per access); through unsigned ones the CSR loops skip that and run about twice as fast,
-    to the same bits (matrix-vector product, 305,633 entries, one thread: 0.38 -> 0.19 ms). The solver's
-    neighbour lists and pressure matrices reach the kernels as such views.
+    to the same bits (matrix-vector product, 305,633 entries, one thread: 0.38-0.46 ms with int64
+    indices, 0.22 ms with uint64, 0.19 ms with uint32 columns, :func:`columns`). The neighbour lists'
+    and pressure matrices' row offsets reach the kernels as such views.
     """
     return np.ascontiguousarray(index, dtype=np.int64).view(np.uint64)
 

@@ -50,6 +50,7 @@ def _scan(x, y, radius, ncx, ncy, cell_of, cell_start, cell_particles, ptr, idx,
         cx = c % ncx
         cy = c // ncx
         k = ptr[i] if fill else 0
+        end = ptr[i + 1] if fill else 0
         for jy in range(max(cy - 1, 0), min(cy + 2, ncy)):
             for jx in range(max(cx - 1, 0), min(cx + 2, ncx)):
                 cj = jx + ncx * jy
@@ -57,10 +58,11 @@ def _scan(x, y, radius, ncx, ncy, cell_of, cell_start, cell_particles, ptr, idx,
                     j = cell_particles[s]
                     dx = x[i] - x[j]
                     dy = y[i] - y[j]
-                    if dx * dx + dy * dy < r2:
-                        if fill:
-                            idx[k] = j
-                        k += 1
+                    # branch-free: write every candidate at k and keep it by advancing k only if it is
+                    # a neighbour (a third of the candidates, so a branch on it mispredicts often)
+                    if fill and k < end:
+                        idx[k] = j
+                    k += dx * dx + dy * dy < r2
         if not fill:
             counts[i] = k
 

@@ -1,5 +1,7 @@
 """Cell-linked list against brute force, on random particles and near walls."""
+import numba
 import numpy as np
+import pytest
 
 from solver.geometry import build_particles
 from solver.config import load_scene
@@ -31,3 +33,21 @@ def test_tank_with_walls_equals_brute_force():
     scene = load_scene(SCENES / "D_baffle.yaml", ["numerics.d0=0.02"])
     pa = build_particles(scene)
     _same(pa.x, pa.y, 3 * 1.2 * 0.02, (-0.2, 0.8, -0.2, 0.8))
+
+
+@pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs two numba threads")
+def test_lists_are_the_same_on_any_thread_count():
+    """The fill pass writes every candidate and keeps the neighbours (branch-free), one row per
+    iteration of a parallel loop: no row may spill into the next, whichever thread has it."""
+    rng = np.random.default_rng(3)
+    x, y = rng.uniform(0, 1, 3000), rng.uniform(0, 0.5, 3000)
+    before = numba.get_num_threads()
+    try:
+        lists = []
+        for threads in (1, 2):
+            numba.set_num_threads(threads)
+            lists.append(find_neighbours(x, y, 0.05, (-0.1, 1.1, -0.1, 0.6)))
+    finally:
+        numba.set_num_threads(before)
+    for a, b in zip(*lists):
+        assert np.array_equal(a, b)

@@ -1,7 +1,9 @@
 """SPH operators on compressed-row neighbour lists (METHOD.md section 2).
 
 Every pair sum runs over ``k in range(ptr[i], ptr[i+1])``, ``j = idx[k]``; per-pair kernel data are
-computed once per step by :func:`pair_quantities`. ``V`` is the common particle volume ``d0**2``.
+computed once per step by :func:`pair_quantities`. The simulation passes ``ptr`` as an unsigned view
+and ``idx`` as ``uint32`` (:mod:`solver.jit`), so the loops index without wraparound checks; int64
+arrays give the same results, more slowly. ``V`` is the common particle volume ``d0**2``.
 Each loop is over ``i`` only, so the results do not depend on the thread count.
 """
 import numba

@@ -201,8 +201,9 @@ def _amg_run(scene_file, d0, end_time):
 def lobovsky_fine_run():
     """The paper's C1 wall at the study's finest d0 = 0.005 (60 layers in the column).
 
-    amg_pcg at the same 1e-9 tolerance: about 210 s here against about 1,500 s with jacobi_pcg. One
-    smoother block, so that the run has the same bits on any thread count.
+    amg_pcg at the same 1e-9 tolerance: about 210 s here against about 1,500 s with jacobi_pcg (137 s
+    in CI since the unsigned indices of commit cea7a86). One smoother block, so that the run has the
+    same bits on any thread count.
     """
     return _amg_run("dambreak_lobovsky.yaml", 0.005, 4.0 * LOB_SCALE)
 

@@ -25,37 +25,9 @@ def normalisation(h):
 
 
 @njit
-def w(r, h):
-    """Kernel value ``W(r, h)``."""
-    q = r / h
-    if q >= 3.0:
-        return 0.0
-    a = (3.0 - q) ** 5
-    if q < 2.0:
-        a -= 6.0 * (2.0 - q) ** 5
-        if q < 1.0:
-            a += 15.0 * (1.0 - q) ** 5
-    return normalisation(h) * a
-
-
-@njit
-def dw_dr(r, h):
-    """Radial derivative ``dW/dr`` (<= 0); ``grad_i W_ij = (r_ij / r) dW/dr``."""
-    q = r / h
-    if q >= 3.0:
-        return 0.0
-    a = -5.0 * (3.0 - q) ** 4
-    if q < 2.0:
-        a += 30.0 * (2.0 - q) ** 4
-        if q < 1.0:
-            a -= 75.0 * (1.0 - q) ** 4
-    return normalisation(h) * a / h
-
-
-@njit
 def w_and_dw_dr(r, h):
-    """``(W(r, h), dW/dr)`` together, for the pair loop: the same values, bit for bit, as :func:`w`
-    and :func:`dw_dr`, with ``q`` and the normalisation computed once."""
+    """``(W(r, h), dW/dr)`` (``dW/dr <= 0``; ``grad_i W_ij = (r_ij / r) dW/dr``), with ``q`` and the
+    normalisation computed once: the pair loop needs both."""
     q = r / h
     if q >= 3.0:
         return 0.0, 0.0
@@ -69,3 +41,15 @@ def w_and_dw_dr(r, h):
             da -= 75.0 * (1.0 - q) ** 4
     sigma = normalisation(h)
     return sigma * a, sigma * da / h
+
+
+@njit
+def w(r, h):
+    """Kernel value ``W(r, h)``."""
+    return w_and_dw_dr(r, h)[0]
+
+
+@njit
+def dw_dr(r, h):
+    """Radial derivative ``dW/dr`` (<= 0); ``grad_i W_ij = (r_ij / r) dW/dr``."""
+    return w_and_dw_dr(r, h)[1]

@@ -158,14 +158,13 @@ def _gauss_seidel(ptr, cols, vals, diag, x, b, x_start, bounds, crossing, forwar
         x_start[:] = x
     for blk in numba.prange(bounds.size - 1):
         lo, hi = bounds[blk], bounds[blk + 1]
-        first, end = np.uint64(lo), np.uint64(hi)  # the block's columns, compared unsigned with cols
         for s in range(hi - lo):
             r = lo + s if forward else hi - 1 - s
             acc = b[r]
             if crossing[r]:
                 for k in range(ptr[r], ptr[r + 1]):
                     c = cols[k]
-                    acc -= vals[k] * (x[c] if first <= c < end else x_start[c])
+                    acc -= vals[k] * (x[c] if lo <= c < hi else x_start[c])
             else:
                 for k in range(ptr[r], ptr[r + 1]):
                     acc -= vals[k] * x[cols[k]]

@@ -40,10 +40,9 @@ def _row_counts(ptr, idx, lapf, role, counts):
             counts[i] = 0
             continue
         c = 1
-        me = np.uint64(i)  # compared with the unsigned neighbour indices
         for k in range(ptr[i], ptr[i + 1]):
             j = idx[k]
-            if j != me and role[j] == UNKNOWN and lapf[k] != 0.0:
+            if j != i and role[j] == UNKNOWN and lapf[k] != 0.0:
                 c += 1
         counts[i] = c
 
@@ -59,10 +58,9 @@ def _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, 
         pos = start + 1
         diag = 0.0
         hydro = 0.0
-        me = np.uint64(i)
         for k in range(ptr[i], ptr[i + 1]):
             j = idx[k]
-            if j == me or role[j] == EXCLUDED or lapf[k] == 0.0:
+            if j == i or role[j] == EXCLUDED or lapf[k] == 0.0:
                 continue
             c = -2.0 * volume * lapf[k]
             if relative_density.size:

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from solver.kernels import dw_dr, w, w_and_dw_dr
+from solver.kernels import dw_dr, w
 
 
 @pytest.mark.parametrize("h", [0.012, 1.0])
@@ -27,10 +27,3 @@ def test_gradient_against_finite_differences():
         fd = (w(r + eps, h) - w(r - eps, h)) / (2 * eps)
         assert dw_dr(r, h) == pytest.approx(fd, rel=1e-6, abs=1e-9)
     assert dw_dr(3.0 * h, h) == 0.0
-
-
-def test_value_and_derivative_together_are_the_same_bits():
-    """The pair loop's combined kernel must not change a result at round-off."""
-    h = 0.006
-    for r in [0.0, h, 2 * h, 3 * h, 4 * h, *np.random.default_rng(1).uniform(0, 3.2 * h, 2000)]:
-        assert w_and_dw_dr(r, h) == (w(r, h), dw_dr(r, h))

@@ -206,7 +206,7 @@ def test_index_dtypes_do_not_change_a_bit(lattice):
     x, y, ptr, idx = lattice["x"], lattice["y"], lattice["ptr"], lattice["idx"]
     args = (x, y, H, 1e-4 * H * H, np.zeros(x.size, np.int8), np.zeros(x.size, np.int8), np.nan, np.nan)
     fast = pair_quantities(unsigned(ptr), idx, *args)
-    plain = pair_quantities(ptr.astype(np.int64), idx.astype(np.int64), *args)
+    plain = pair_quantities(ptr, idx.astype(np.int64), *args)
     for a, b in zip(fast, plain):
         assert np.array_equal(a, b)
     rowptr, cols, vals, b, _ = _system(lattice, seed=3)

@@ -13,6 +13,7 @@ import numba
 import numpy as np
 
 from solver import load_scene
+from solver.jit import one_blas_thread
 from solver.simulation import Simulation
 
 
@@ -46,7 +47,8 @@ def main():
           f" {'neighbours':>10} {'assembly':>9} {'solve':>6} {'rest':>6}")
     for d0 in args.d0:
         for solver in args.solvers:
-            n, rate, its, shares, per_step = measure(d0, solver, args.steps, args.warmup)
+            with one_blas_thread():  # as solver.run steps a scene
+                n, rate, its, shares, per_step = measure(d0, solver, args.steps, args.warmup)
             print(f"{d0:6.3f} {solver:>11} {n:9d} {rate:16,.0f} {1e3 * per_step:8.1f} {its:9.1f}"
                   f" {shares['neighbours']:10.0%} {shares['assembly']:9.0%} {shares['solve']:6.0%} {shares['rest']:6.0%}",
                   flush=True)

@@ -6,6 +6,7 @@ Set ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain Python (the unit tests 
 """
 import numba
 import numpy as np
+from threadpoolctl import threadpool_info, threadpool_limits
 
 JIT_OPTIONS = {"cache": True, "fastmath": False, "nogil": True}
 
@@ -45,6 +46,25 @@ def columns(index):
     return np.ascontiguousarray(index, dtype=np.uint32)
 
 
+def one_blas_thread():
+    """A context in which BLAS (OpenBLAS under NumPy and SciPy) runs on one thread; every run is made in it.
+
+    The solver's own loops are numba's (``numba_threads``). What goes to BLAS is a few dot products and
+    norms a step and pyamg's set-up: OpenBLAS threads a dot product or norm of more than 10,000
+    entries, and its worker then spins for a while after the call. Beside another job that steals a
+    core from the run: scene B at d0 = 0.005 with ``amg_pcg`` (12,944 particles, one numba thread,
+    100 steps from t = 11.9 s) takes 140 ms a step beside a one-thread run against 49 ms with BLAS on
+    one thread (50 against 48 ms on an idle machine). ``jacobi_pcg`` makes no BLAS call of that size
+    below 10,000 water particles. Through threadpoolctl, so it holds whatever has imported NumPy first.
+    """
+    return threadpool_limits(limits=1, user_api="blas")
+
+
+def blas_threads():
+    """The largest thread count of the BLAS libraries loaded now (0 if none is)."""
+    return max((pool["num_threads"] for pool in threadpool_info() if pool["user_api"] == "blas"), default=0)
+
+
 def jit_attributes():
     """The JIT settings as flat netCDF attributes."""
     return {
@@ -52,4 +72,5 @@ def jit_attributes():
         "numba_fastmath": str(JIT_OPTIONS["fastmath"]),
         "numba_disable_jit": str(bool(numba.config.DISABLE_JIT)),
         "numba_threads": int(numba.get_num_threads()),
+        "blas_threads": int(blas_threads()),
     }

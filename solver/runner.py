@@ -8,6 +8,7 @@ import numpy as np
 import xarray as xr
 
 from . import checkpoint as checkpoints
+from .jit import one_blas_thread
 from .output import base_attributes, sweep_coordinates, write_atomic
 from .particles import KIND_NAMES
 from .simulation import STEP_DIAGNOSTICS, Diverged, Simulation
@@ -129,7 +130,13 @@ def run(scene, output=None, progress=False, max_steps=None, checkpoint=None, che
     (status ``"stopped"``). ``checkpoint``: a file to resume from if it exists, rewritten every
     ``checkpoint_every`` wall-clock seconds, when stopped or on SIGTERM/SIGINT, and deleted once the
     run has ended (completed or diverged); a resumed run matches an uninterrupted one exactly.
+    BLAS runs on one thread meanwhile (:func:`~solver.jit.one_blas_thread`).
     """
+    with one_blas_thread():
+        return _run(scene, output, progress, max_steps, checkpoint, checkpoint_every)
+
+
+def _run(scene, output, progress, max_steps, checkpoint, checkpoint_every):
     sim = Simulation(scene)
     rec = Recorder(sim)
     spent = checkpoints.restore(checkpoint, sim, rec) if checkpoint else None
@@ -138,7 +145,7 @@ def run(scene, output=None, progress=False, max_steps=None, checkpoint=None, che
     snaps = scene["output"]["snapshot_times"]
     every = scene["output"]["diagnostics_every"]
     bar = _progress(scene, sim) if progress else None
-    start = wallclock.perf_counter()
+    start, steps_before = wallclock.perf_counter(), sim.n_steps
     last_save = start
     status, reason = "completed", ""
     with _signals_as_interrupt() as stop_request:
@@ -154,7 +161,7 @@ def run(scene, output=None, progress=False, max_steps=None, checkpoint=None, che
                     if sim.n_steps % every == 0:
                         rec.record_step(diag)
                     if bar is not None:
-                        _advance(bar, sim, diag, start)
+                        _advance(bar, sim, diag, start, steps_before)
                     out_of_steps = max_steps is not None and sim.n_steps >= max_steps
                 if sim.t >= target - 1e-12:  # record the output time reached, also by the last step allowed
                     if _at(samples, target):
@@ -237,12 +244,14 @@ def _signals_as_interrupt():
 def _progress(scene, sim):
     from tqdm import tqdm
 
-    return tqdm(total=scene["end_time"], unit="s", desc=scene["name"],
+    return tqdm(total=scene["end_time"], initial=sim.t, unit="s", desc=scene["name"],
                 bar_format="{l_bar}{bar}| {n:.3f}/{total:.3f} s sim [{elapsed}<{remaining}{postfix}]")
 
 
-def _advance(bar, sim, diag, start):
+def _advance(bar, sim, diag, start, steps_before):
+    """Move the bar to ``sim.t``; the rate counts this process's steps only (a resumed run's bar starts
+    at its checkpoint's time: ``_progress`` gives it to tqdm as the initial value, so its ETA holds too)."""
     bar.update(sim.t - bar.n)
     if sim.n_steps % 20 == 0:
-        rate = sim.n_steps / max(wallclock.perf_counter() - start, 1e-9)
+        rate = (sim.n_steps - steps_before) / max(wallclock.perf_counter() - start, 1e-9)
         bar.set_postfix_str(f"{rate:.1f} steps/s, dt={diag['dt']:.2e}, it={diag['pcg_iterations']}")

@@ -206,3 +206,20 @@ def test_a_resumed_run_is_costed_whole(tmp_path):
     write_atomic(ds, tmp_path / "run.nc")
     out, _ = collect.reduce_run(tmp_path / "run.nc", bench, {}, collect.time_base(0.05, 0.01))
     assert float(out["benchmark_wall_time"]) == 12.5
+
+
+def test_the_progress_bar_of_a_resumed_run_counts_from_its_checkpoint():
+    """The bar starts at the checkpoint's time and its rate counts this process's steps (it once
+    divided every step since t = 0 by the time since the resume: 526 steps/s for a run making 19)."""
+    import time
+    from types import SimpleNamespace
+
+    from solver.runner import _advance, _progress
+
+    sim = SimpleNamespace(t=5.0, n_steps=1000)
+    bar = _progress({"end_time": 10.0, "name": "resumed"}, sim)
+    sim.t, sim.n_steps = 5.5, 1020
+    _advance(bar, sim, {"dt": 1e-3, "pcg_iterations": 7}, time.perf_counter() - 2.0, 1000)
+    assert bar.format_dict["initial"] == 5.0 and bar.n == pytest.approx(5.5)
+    assert bar.postfix.startswith("10.0 steps/s")  # 20 steps in 2 s
+    bar.close()

@@ -6,8 +6,10 @@ import sys
 import numpy as np
 import pytest
 import xarray as xr
+from threadpoolctl import threadpool_limits
 
 from solver import load_scene, run
+from solver.jit import blas_threads
 from solver.simulation import Simulation
 
 from conftest import ROOT, SCENES
@@ -47,6 +49,22 @@ def test_output_is_self_describing(tmp_path):
     mask = os.umask(0)
     os.umask(mask)
     assert path.stat().st_mode & 0o777 == 0o666 & ~mask  # readable as any file the user writes, not 0600
+
+
+def test_a_run_steps_with_one_blas_thread_and_gives_the_others_back(monkeypatch):
+    """OpenBLAS's spinning worker slows a run beside another job nearly threefold (solver.jit.one_blas_thread)."""
+    seen = []
+    step = Simulation.step
+    monkeypatch.setattr(Simulation, "step", lambda self, t: seen.append(blas_threads()) or step(self, t))
+    scene = load_scene(SCENES / "E_free_sloshing.yaml", ["numerics.d0=0.02", "output.snapshot_times=[]"])
+    with threadpool_limits(limits=2, user_api="blas"):
+        outside = blas_threads()
+        ds = run(scene, max_steps=3)
+        after = blas_threads()
+    if outside < 2:
+        pytest.skip("BLAS allows one thread only here")
+    assert seen == [1, 1, 1] and ds.attrs["blas_threads"] == 1
+    assert after == outside
 
 
 def test_pcg_iteration_cap_stops_the_run_as_diverged():

@@ -13,10 +13,10 @@ $(STAMP): pyproject.toml constraints.txt
 setup: $(STAMP)
 
 smoke: setup
-	snakemake --profile profiles/default --configfile config/smoke.yaml
+	$(PYTHON) -m snakemake --profile profiles/default --configfile config/smoke.yaml
 
 study: setup
-	snakemake --profile profiles/default
+	$(PYTHON) -m snakemake --profile profiles/default
 
 test: setup
 	$(PYTHON) -m pytest -n 2 --dist loadfile

@@ -212,6 +212,7 @@ def reference_table():
                 walk(spec.get("properties", {}), f"{prefix}{key}.")
                 continue
             default = spec.get("default", "*required*" if key in required else "")
+            default = "null" if default is None else default  # as a scene file writes it
             if "enum" in spec:
                 default = f"{default} (one of {', '.join(map(str, spec['enum']))})"
             lines.append(f"| `{prefix}{key}` | {default} | {text} |")

@@ -7,10 +7,21 @@ import numpy as np
 
 
 def read_motion_csv(path):
-    """Rows ``(time_s, x_m)`` of a motion file: ``#`` comment lines, one header line, then numbers."""
+    """Rows ``(time_s, x_m)`` of a motion file: ``#`` comment lines, an optional header line (a first
+    line that is not all numbers, such as ``time_s,x_m``), then numbers."""
     with open(path) as f:
         lines = [line for line in f if line.strip() and not line.lstrip().startswith("#")]
-    return np.loadtxt(lines[1:], delimiter=",", ndmin=2)
+    if lines and not _numbers(lines[0]):
+        lines = lines[1:]
+    return np.loadtxt(lines, delimiter=",", ndmin=2)
+
+
+def _numbers(line):
+    try:
+        [float(field) for field in line.split(",")]
+    except ValueError:
+        return False
+    return True
 
 
 class Excitation:

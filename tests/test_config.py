@@ -113,6 +113,15 @@ def test_csv_excitation_with_non_monotonic_time(tmp_path):
     refused(raw, "excitation.file", "not strictly increasing")
 
 
+@pytest.mark.parametrize("header", ["time_s,x_m\n", ""])
+def test_a_motion_file_keeps_its_first_row_with_or_without_a_header(tmp_path, header):
+    from solver.excitation import read_motion_csv
+
+    path = tmp_path / "motion.csv"
+    path.write_text(f"# comment\n{header}0,0.0\n0.1,0.001\n0.2,0.003\n")
+    np.testing.assert_array_equal(read_motion_csv(path), [[0, 0.0], [0.1, 0.001], [0.2, 0.003]])
+
+
 def test_sine_without_amplitude():
     refused(base(), "excitation", "non-zero amplitude", overrides=["excitation.amplitude=0"])
 

@@ -1,5 +1,7 @@
 # SLURM cluster through snakemake-executor-plugin-slurm:
-#   snakemake --profile profiles/slurm
+#   snakemake --profile profiles/slurm --workflow-profile none
+# (without the last option Snakemake also loads profiles/default as the workflow profile, and its
+# one thread a simulation overrides the four below)
 # Each simulation asks for 4 cores (numba threads = snakemake threads) and the runtime that the
 # study's cost model predicts (rule simulate's 'runtime' resource). Set your account/partition below.
 executor: slurm

@@ -165,7 +165,7 @@ properties:
       pressure:
         type: array
         default: []
-        description: Pressure points, Shepard kernel interpolation over fluid, body and wall particles; 0 where dry (probes.dry_below).
+        description: "Pressure points, each {name, x, y} (m, tank frame, inside the tank), e.g. [{name: P1, x: 0.0, y: 0.1}]; Shepard kernel interpolation over fluid, body and wall particles; 0 where dry (probes.dry_below)."
         items:
           type: object
           additionalProperties: false
@@ -177,7 +177,7 @@ properties:
       elevation:
         type: array
         default: []
-        description: Wave gauges at x; elevation above the tank bottom where the fluid kernel fraction falls below 0.5.
+        description: "Wave gauges, each {name, x} (m, tank frame); elevation above the tank bottom where the fluid kernel fraction falls below 0.5."
         items:
           type: object
           additionalProperties: false

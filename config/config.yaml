@@ -38,7 +38,7 @@ stability:
   d0: 0.01
   end_time: 3.0
   run_variants: [baseline, baseline_C, beta0.1, beta0.1_own, beta3, amp4x, amp8x, fill5, fill90, cfl0.05, cfl0.5, cfl1,
-                 alpha0, alpha1, pcg1e-3, eta2_1e-2, h1.0, h1.5, B_C1, B_C2]
+                 alpha0, alpha1, pcg1e-3, eta2_1e-2, h1.0, h1.5, shifting, B_C1, B_C2]
   warning: {baseline_fraction: 0.1, factor: 3.0, energy_fraction: 0.01}
   variants:
     baseline: {scene: A, description: "Scene A as in the paper (resonant 1 - cos excitation, A = 0.005 m): the reference."}
@@ -59,6 +59,7 @@ stability:
     eta2_1e-2: {scene: A, set: {numerics.eta2_over_h2: 0.01}, description: "eta^2 = 0.01 h^2 (the baseline has the paper's 1e-4 h^2)."}
     h1.0: {scene: A, set: {numerics.h_over_d0: 1.0}, description: "Short smoothing length: few neighbours."}
     h1.5: {scene: A, set: {numerics.h_over_d0: 1.5}, description: "Long smoothing length."}
+    shifting: {scene: A, set: {numerics.shifting_coefficient: 2.0}, description: "Particle shifting of Lind et al. (2012), A = 2 (beyond the paper)."}
     B_C1: {scene: B, end_time: 85.0, set: {numerics.wall_pressure: neumann}, description: "The paper's 85 s low-fill run with C1 (completes in the paper)."}
     B_C2: {scene: B, end_time: 85.0, set: {numerics.wall_pressure: dirichlet}, description: "The same with C2 (diverges in the paper)."}
 

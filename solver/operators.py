@@ -141,6 +141,62 @@ def divergence(ptr, idx, gx, gy, u, v, volume, density_ratio):
 
 
 @parallel_njit
+def particle_shift(ptr, idx, wij, gx, gy, kind, near_surface, u, v, volume, w_d0, coefficient, h, dt, dx, dy, du, dv):
+    """Fickian particle shifting (Lind et al. 2012, J. Comput. Phys. 231, 1499-1523, eqs. 18-23) of the
+    fluid particles, with their velocities carried along to first order.
+
+    ``dr_i = -D grad C_i``, ``D = A h |u_i| dt`` (``coefficient`` = A), ``grad C_i = V sum_j (1 + 0.2
+    (W_ij / W(d0))^4) grad_i W_ij`` (the factor is Lind's tensile-instability term, R = 0.2, n = 4).
+    Particles on or next to the free surface (``near_surface``) move only along it: the component of
+    ``dr`` along the surface normal ``sum_j grad_i W_ij`` (without the tensile term, which is what
+    leaves ``dr`` a tangential part) is removed. Velocities get ``du_i = dr_i . grad u_i`` with
+    ``grad u_i = V sum_j (u_j - u_i) grad_i W_ij`` (Lind's eq. 23). Walls and bodies do not shift.
+    """
+    for i in numba.prange(kind.size):
+        dx[i] = 0.0
+        dy[i] = 0.0
+        du[i] = 0.0
+        dv[i] = 0.0
+        if kind[i] != FLUID:
+            continue
+        cx = 0.0
+        cy = 0.0
+        nx = 0.0
+        ny = 0.0
+        uxx = 0.0
+        uxy = 0.0
+        vxx = 0.0
+        vxy = 0.0
+        for k in range(ptr[i], ptr[i + 1]):
+            j = idx[k]
+            if j == i:
+                continue
+            q = wij[k] / w_d0
+            f = 1.0 + 0.2 * q * q * q * q
+            cx += f * gx[k]
+            cy += f * gy[k]
+            nx += gx[k]
+            ny += gy[k]
+            uxx += (u[j] - u[i]) * gx[k]
+            uxy += (u[j] - u[i]) * gy[k]
+            vxx += (v[j] - v[i]) * gx[k]
+            vxy += (v[j] - v[i]) * gy[k]
+        diffusion = coefficient * h * np.sqrt(u[i] * u[i] + v[i] * v[i]) * dt
+        sx = -diffusion * volume * cx
+        sy = -diffusion * volume * cy
+        if near_surface[i]:
+            norm2 = nx * nx + ny * ny
+            if norm2 > 0.0:
+                along = (sx * nx + sy * ny) / norm2
+                sx -= along * nx
+                sy -= along * ny
+        dx[i] = sx
+        dy[i] = sy
+        du[i] = volume * (sx * uxx + sy * uxy)
+        dv[i] = volume * (sx * vxx + sy * vxy)
+
+
+@parallel_njit
 def pressure_acceleration(ptr, idx, gx, gy, x, y, kind, p, volume, material_density, symmetric, corrected, min_det,
                           ax, ay):
     """Pressure acceleration of every non-wall particle.

@@ -22,13 +22,14 @@ import numpy as np
 
 from . import ppe
 from .excitation import Excitation
+from .kernels import w
 from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, lattice_kernel_sum, smoothing_length,
                        face_normals, wall_face_points, wall_normals)
 from .jit import unsigned
 from .linsolve import make_solver
 from .neighbours import bin_particles, find_neighbours
 from .operators import (body_collisions, body_wall_collisions, collisions, divergence, interpolate, kernel_sum, pair_quantities,
-                        pressure_acceleration, reflect_wall_velocity, touches_mobile, viscous_predictor)
+                        particle_shift, pressure_acceleration, reflect_wall_velocity, touches_mobile, viscous_predictor)
 from .particles import BODY, FLUID, WALL
 from .probes import Probes
 from .rigid import RigidBody
@@ -71,6 +72,7 @@ class Simulation:
         self.nu = scene["fluid"]["nu"]
         self.gravity = scene["gravity"]
         self.sigma0 = lattice_kernel_sum(self.d0, self.h)
+        self._w_d0 = w(self.d0, self.h)  # particle shifting's reference kernel value
         self.excitation = Excitation(scene["excitation"])
         self.solver = make_solver(num["linear_solver"], num["pcg_tolerance"], num["pcg_max_iterations"],
                                   num["amg_smoother_blocks"])
@@ -254,6 +256,8 @@ class Simulation:
         self.tank_work += dt * g_eff[0] * float(np.dot(pa.mass[self.mobile], pa.u[self.mobile]))
         pa.x[self.fluid] += dt * pa.u[self.fluid]
         pa.y[self.fluid] += dt * pa.v[self.fluid]
+        if num["shifting_coefficient"] > 0:
+            self._shift(ptr, idx, wij, gx, gy, surface & self.fluid, dt)
         if self.body is not None:
             pa.x[self.body_mask], pa.y[self.body_mask] = self.body.move(dt)
         self.t = self.t + dt if abs(t_target - self.t - dt) > 1e-12 * max(1.0, t_target) else t_target
@@ -286,6 +290,21 @@ class Simulation:
                            f"= {num['max_density_error']}")
         self._tick("rest", clock)
         return self.last
+
+    def _shift(self, ptr, idx, wij, gx, gy, surface, dt):
+        """Particle shifting (``numerics.shifting_coefficient``) from this step's pair quantities (of the
+        positions it started from), applied after the move; the free surface and its neighbours shift
+        along it only."""
+        pa = self.particles
+        near_surface = surface.copy()
+        near_surface[idx[np.repeat(surface, np.diff(ptr.view(np.int64)))]] = True
+        dx, dy, du, dv = (np.empty(pa.n) for _ in range(4))
+        particle_shift(ptr, idx, wij, gx, gy, pa.kind, near_surface, pa.u, pa.v, self.volume, self._w_d0,
+                       self.scene["numerics"]["shifting_coefficient"], self.h, dt, dx, dy, du, dv)
+        pa.x += dx
+        pa.y += dy
+        pa.u += du
+        pa.v += dv
 
     def neighbours(self):
         """The neighbour lists ``(ptr, idx)`` of the current positions, ``ptr`` as the pair kernels

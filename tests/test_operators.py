@@ -16,7 +16,7 @@ from solver.jit import unsigned
 from solver.kernels import w
 from solver.linsolve import SOLVERS, AmgPCG, _vcycle, jacobi_pcg, make_solver
 from solver.neighbours import find_neighbours
-from solver.operators import divergence, kernel_sum, pair_quantities, pressure_acceleration
+from solver.operators import divergence, kernel_sum, pair_quantities, particle_shift, pressure_acceleration
 from solver.particles import FLUID
 
 D0, H = 0.01, 0.012
@@ -224,3 +224,75 @@ def test_public_index_arrays_are_numpy_safe(lattice):
     assert lattice["idx"].dtype == np.uint32 and cols.dtype == np.uint32
     k = np.arange(lattice["ptr"][5], lattice["ptr"][6])
     assert k.dtype.kind == "i" and lattice["idx"][k].dtype == np.uint32
+
+
+def _shift(lattice, x, y, u, v, near_surface, kind=None, coefficient=2.0, dt=1e-3):
+    """Particle shifting on the lattice's neighbour lists, with pair quantities of (x, y)."""
+    ptr, idx = lattice["ptr"], lattice["idx"]
+    kind = np.full(x.size, FLUID, np.int8) if kind is None else kind
+    wij, gx, gy, _ = pair_quantities(ptr, idx, x, y, H, 1e-4 * H * H, kind, np.zeros(x.size, np.int8), np.nan, np.nan)
+    out = [np.empty(x.size) for _ in range(4)]
+    particle_shift(unsigned(ptr), idx, wij, gx, gy, kind, near_surface, u, v, D0 * D0, w(D0, H), coefficient, H, dt,
+                   *out)
+    return out
+
+
+def test_shifting_leaves_a_regular_lattice_alone_and_moves_a_displaced_particle_back(lattice):
+    x, y = lattice["x"].copy(), lattice["y"].copy()
+    u, v = np.ones(x.size), np.zeros(x.size)
+    none = np.zeros(x.size, bool)
+    dx, dy, _, _ = _shift(lattice, x, y, u, v, none)
+    i = lattice["interior"]
+    assert np.abs(dx[i]).max() < 1e-15 and np.abs(dy[i]).max() < 1e-15
+    k = np.flatnonzero(i)[len(np.flatnonzero(i)) // 2]
+    x[k] += 0.2 * D0
+    y[k] -= 0.1 * D0
+    dx, dy, _, _ = _shift(lattice, x, y, u, v, none)
+    assert dx[k] < 0 < dy[k]  # back towards its lattice site
+    assert np.hypot(dx[k], dy[k]) < np.hypot(0.2, 0.1) * D0  # and not beyond it
+
+
+def test_shifting_moves_the_free_surface_along_itself(lattice):
+    """On the lattice's top rows (near_surface) the shift has no component along the normal sum grad W,
+    but it has one along the surface; below them it has both."""
+    x, y = lattice["x"].copy(), lattice["y"].copy()
+    rng = np.random.default_rng(1)
+    x += rng.uniform(-0.1, 0.1, x.size) * D0
+    y += rng.uniform(-0.1, 0.1, x.size) * D0
+    top = y > y.max() - 1.5 * D0
+    u, v = 2.0 + 3.0 * x, 1.0 - 0.5 * y
+    dx, dy, du, dv = _shift(lattice, x, y, u, v, top)
+    kind = np.full(x.size, FLUID, np.int8)
+    wij, gx, gy, _ = pair_quantities(lattice["ptr"], lattice["idx"], x, y, H, 1e-4 * H * H, kind,
+                                     np.zeros(x.size, np.int8), np.nan, np.nan)
+    ptr, idx = lattice["ptr"], lattice["idx"]
+    cx = np.array([np.sum(gx[a:b] * (idx[a:b] != i)) for i, (a, b) in enumerate(zip(ptr[:-1], ptr[1:]))])
+    cy = np.array([np.sum(gy[a:b] * (idx[a:b] != i)) for i, (a, b) in enumerate(zip(ptr[:-1], ptr[1:]))])
+    normal = (dx * cx + dy * cy) / np.hypot(cx, cy)  # along the surface normal sum_j grad W
+    assert np.abs(normal[top]).max() < 1e-12 * D0
+    assert np.abs(dx[top]).max() > 1e-4 * D0  # it does move along the surface
+    assert np.abs(normal[~top]).max() > 1e-3 * D0  # the others move along it too
+
+
+def test_shifting_carries_a_linear_velocity_field(lattice):
+    """du = dr . grad u: exact for a linear field up to the gradient's error, small on a lattice
+    disturbed by 1e-3 d0 (the plain SPH gradient is not first-order consistent on disorder)."""
+    rng = np.random.default_rng(2)
+    x = lattice["x"] + rng.uniform(-1e-3, 1e-3, lattice["x"].size) * D0
+    y = lattice["y"] + rng.uniform(-1e-3, 1e-3, lattice["x"].size) * D0
+    u, v = 2.0 + 3.0 * x, 1.0 - 0.5 * y
+    dx, dy, du, dv = _shift(lattice, x, y, u, v, np.zeros(x.size, bool))
+    i = lattice["interior"]
+    assert np.abs(dx[i]).max() > 0
+    np.testing.assert_allclose(du[i], 3.0 * dx[i] + 0.0 * dy[i], rtol=0.02, atol=1e-3 * np.abs(dx[i]).max())
+    np.testing.assert_allclose(dv[i], -0.5 * dy[i], rtol=0.02, atol=1e-3 * np.abs(dy[i]).max())
+
+
+def test_walls_do_not_shift(lattice):
+    x, y = lattice["x"], lattice["y"]
+    kind = np.where(x < 3 * D0, 1, FLUID).astype(np.int8)
+    dx, dy, du, dv = _shift(lattice, x + 0.01 * D0 * np.sin(40 * y), y, np.ones(x.size), np.ones(x.size),
+                            np.zeros(x.size, bool), kind)
+    wall = kind != FLUID
+    assert not np.any(dx[wall]) and not np.any(dy[wall]) and not np.any(du[wall]) and not np.any(dv[wall])
+    assert np.abs(dx[~wall]).max() > 0

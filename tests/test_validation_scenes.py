@@ -28,6 +28,7 @@ from solver.validation import (REFERENCES, arrival_time, load_reference, peak_ar
 
 SCENES = Path(__file__).resolve().parent.parent / "config" / "scenes"
 G = 9.81
+RHO = 1000.0
 
 # ------------------------------------------------------------------ Koshizuka & Oka surge front
 KO_L = 0.146
@@ -122,14 +123,15 @@ LOB_TOL = 0.10
 
 
 LOB_VARIANTS = {"C1": ["numerics.wall_pressure=neumann"], "exact": ["numerics.wall_pressure=hydrostatic"],
-                "C1 flat": ["numerics.wall_pressure=neumann", "numerics.collision_normal=wall"]}
+                "C1 flat": ["numerics.wall_pressure=neumann", "numerics.collision_normal=wall"],
+                "C1 shifted": ["numerics.wall_pressure=neumann", "numerics.shifting_coefficient=2"]}
 
 
 @pytest.fixture(scope="module", params=list(LOB_VARIANTS))
 def lobovsky_run(request):
     """The paper's C1 wall; the exact wall condition dp/dn = rho g . n; C1 with the wall collisions along
-    the face normal (a flat wall, without the dummy lattice's friction). The second and third are beyond
-    the paper."""
+    the face normal (a flat wall, without the dummy lattice's friction); C1 with particle shifting (Lind
+    et al. 2012, A = 2). The last three are beyond the paper."""
     scene = load_scene(SCENES / "dambreak_lobovsky.yaml",
                        [f"numerics.d0={LOB_D0}", f"end_time={4.0 * LOB_SCALE:.4f}", "output.snapshot_times=[]",
                         *LOB_VARIANTS[request.param]])
@@ -160,10 +162,19 @@ FLAT_SPIKE = ("sensor 4's own-peak arrival is set by a spike: over five time-ste
               "experiment's peak the five give 2.642 +- 0.051 (-9.0 %)")
 
 
+# C1 with particle shifting, d0 = 0.01: 2.840 / 2.841 / 2.959 (+16.7, +10.8, +1.9 %): the ordered front
+# arrives later at the wall's foot; the pressure after the impact at sensor 4 (T = 3-4) rises from 0.295 to
+# 0.463 rho g H against the experiment's 0.534.
+SHIFTED_LATE = ("with shifting the front reaches the wall's foot later at d0 = 0.01: sensor 1 at t sqrt(g/H) = "
+                "2.840 (+16.7 %, +13.3 % without), sensor 3 at 2.841 (+10.8 %, +6.2 % without)")
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("sensor", ["sensor1", "sensor3", "sensor4"])
 def test_lobovsky_peak_arrival_within_10_percent(lobovsky_run, sensor, request):
     variant, ds = lobovsky_run
+    if variant == "C1 shifted" and sensor in ("sensor1", "sensor3"):
+        request.applymarker(pytest.mark.xfail(strict=True, reason=SHIFTED_LATE))
     if variant == "C1" and sensor == "sensor1":
         request.applymarker(pytest.mark.xfail(strict=True, reason=LATE))
     if variant == "C1 flat" and sensor == "sensor4":
@@ -186,12 +197,12 @@ def _assert_lobovsky_arrival(ds, sensor):
         f"{sensor}: arrival t sqrt(g/H) sim {t_sim / LOB_SCALE:.3f}, exp {t_exp / LOB_SCALE:.3f}")
 
 
-def _amg_run(scene_file, d0, end_time):
+def _amg_run(scene_file, d0, end_time, *overrides):
     """A completed run of a dam-break scene with amg_pcg (the paper's 1e-9 tolerance, a fraction of
     jacobi_pcg's cost) and one smoother block, so that it has the same bits on any thread count."""
     scene = load_scene(SCENES / scene_file,
                        [f"numerics.d0={d0}", f"end_time={end_time:.4f}", "output.snapshot_times=[]",
-                        "numerics.linear_solver=amg_pcg", "numerics.amg_smoother_blocks=1"])
+                        "numerics.linear_solver=amg_pcg", "numerics.amg_smoother_blocks=1", *overrides])
     ds = run(scene)
     assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
     return ds
@@ -264,12 +275,53 @@ def test_buchner_peak_arrival_within_10_percent(buchner_run, sensor, request):
     """Arrival = first rise through 50 % of the first-impact peak, as for Lobovsky's sensors."""
     if sensor == "P1":
         request.applymarker(pytest.mark.xfail(strict=True, reason=BU_LATE))
+    _assert_buchner_arrival(buchner_run, sensor)
+
+
+def _assert_buchner_arrival(ds, sensor):
     ref = load_reference(f"buchner_{sensor}")
     t_exp = arrival_time(ref.time_s, ref.value, 0.5, BU_WINDOWS[sensor])
-    t_sim = peak_arrival(buchner_run, sensor, 0.5, BU_WINDOWS[sensor])
+    t_sim = peak_arrival(ds, sensor, 0.5, BU_WINDOWS[sensor])
     assert np.isfinite(t_sim), f"no pressure at {sensor}"
     assert abs(t_sim / t_exp - 1) <= 0.10, (
         f"{sensor}: arrival t sqrt(g/H) sim {t_sim / BU_SCALE:.3f}, exp {t_exp / BU_SCALE:.3f}")
+
+
+SHIFTING = ["numerics.shifting_coefficient=2"]
+
+
+@pytest.fixture(scope="module")
+def buchner_shifted_run():
+    """The same run with Lind et al. (2012)'s particle shifting, A = 2 (beyond the paper)."""
+    return _amg_run("dambreak_buchner.yaml", 0.01, BU_END * BU_SCALE, *SHIFTING)
+
+
+# Measured at d0 = 0.01 with shifting (one smoother block, benchmarks/buchner_arrival.py to 1.9 s):
+# P1 2.688 (+3.4 %), P2 4.754 (-3.5 %); at d0 = 0.02 P1 +12.7 %, P2 +10.7 %.
+@pytest.mark.slow
+@pytest.mark.parametrize("sensor", ["P1", "P2"])
+def test_buchner_peak_arrival_within_10_percent_with_shifting(buchner_shifted_run, sensor):
+    _assert_buchner_arrival(buchner_shifted_run, sensor)
+
+
+def _mean_over(t, p, lo, hi):
+    grid = np.linspace(lo, hi, 101)
+    return float(np.mean(np.interp(grid, t, p)))
+
+
+@pytest.mark.slow
+def test_shifting_brings_the_pressure_after_the_impact_closer_to_the_experiment(buchner_run, buchner_shifted_run):
+    """P1 (0.267 H up the far wall) over t sqrt(g/H) = 3-4, after the impact: the paper's scheme gives
+    about half the experiment's 0.554 rho g H (measured 0.26), its thin run-up sheet disordered and
+    riddled with p = 0 and negative pressures; shifting keeps the sheet ordered (measured 0.428)."""
+    ref = load_reference("buchner_P1")
+    lo, hi = 3 * BU_SCALE, 4 * BU_SCALE
+    exp = _mean_over(ref.time_s, ref.value, lo, hi)
+    paper, shifted = (_mean_over(ds.time.values, ds.pressure.sel(pressure_probe="P1").values, lo, hi)
+                      for ds in (buchner_run, buchner_shifted_run))
+    unit = RHO * G * BU_H
+    assert abs(shifted - exp) < abs(paper - exp), (
+        f"P1 mean over T = 3-4: shifted {shifted / unit:.3f}, paper {paper / unit:.3f}, experiment {exp / unit:.3f}")
 
 
 # ------------------------------------------------------------------ Froude similarity of the two dam breaks

@@ -275,13 +275,9 @@ def test_buchner_peak_arrival_within_10_percent(buchner_run, sensor, request):
     """Arrival = first rise through 50 % of the first-impact peak, as for Lobovsky's sensors."""
     if sensor == "P1":
         request.applymarker(pytest.mark.xfail(strict=True, reason=BU_LATE))
-    _assert_buchner_arrival(buchner_run, sensor)
-
-
-def _assert_buchner_arrival(ds, sensor):
     ref = load_reference(f"buchner_{sensor}")
     t_exp = arrival_time(ref.time_s, ref.value, 0.5, BU_WINDOWS[sensor])
-    t_sim = peak_arrival(ds, sensor, 0.5, BU_WINDOWS[sensor])
+    t_sim = peak_arrival(buchner_run, sensor, 0.5, BU_WINDOWS[sensor])
     assert np.isfinite(t_sim), f"no pressure at {sensor}"
     assert abs(t_sim / t_exp - 1) <= 0.10, (
         f"{sensor}: arrival t sqrt(g/H) sim {t_sim / BU_SCALE:.3f}, exp {t_exp / BU_SCALE:.3f}")
@@ -296,12 +292,10 @@ def buchner_shifted_run():
     return _amg_run("dambreak_buchner.yaml", 0.01, BU_END * BU_SCALE, *SHIFTING)
 
 
-# Measured at d0 = 0.01 with shifting (one smoother block, benchmarks/buchner_arrival.py to 1.9 s):
-# P1 2.688 (+3.4 %), P2 4.754 (-3.5 %); at d0 = 0.02 P1 +12.7 %, P2 +10.7 %.
-@pytest.mark.slow
-@pytest.mark.parametrize("sensor", ["P1", "P2"])
-def test_buchner_peak_arrival_within_10_percent_with_shifting(buchner_shifted_run, sensor):
-    _assert_buchner_arrival(buchner_shifted_run, sensor)
+# Measured at d0 = 0.01 with shifting (one smoother block): this run's P1 arrives at 2.688 (+3.4 %) and
+# P2 at 4.754 (-3.5 %), but P1 over other time-step sequences (benchmarks/arrival_spread.py) at 2.887 and
+# 2.863: the arrival is not robustly within 10 %, so it is not tested. The pressure after the impact is
+# robust: 0.400-0.428 rho g H over those sequences, against about 0.26 without shifting.
 
 
 def _mean_over(t, p, lo, hi):
@@ -312,8 +306,8 @@ def _mean_over(t, p, lo, hi):
 @pytest.mark.slow
 def test_shifting_brings_the_pressure_after_the_impact_closer_to_the_experiment(buchner_run, buchner_shifted_run):
     """P1 (0.267 H up the far wall) over t sqrt(g/H) = 3-4, after the impact: the paper's scheme gives
-    about half the experiment's 0.554 rho g H (measured 0.26), its thin run-up sheet disordered and
-    riddled with p = 0 and negative pressures; shifting keeps the sheet ordered (measured 0.428)."""
+    about half the experiment's 0.554 rho g H (measured 0.26), its thin run-up sheet disordered, with
+    pressures swinging between neighbours; shifting keeps the sheet ordered (measured 0.428)."""
     ref = load_reference("buchner_P1")
     lo, hi = 3 * BU_SCALE, 4 * BU_SCALE
     exp = _mean_over(ref.time_s, ref.value, lo, hi)

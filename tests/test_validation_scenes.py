@@ -293,9 +293,9 @@ def buchner_shifted_run():
 
 
 # Measured at d0 = 0.01 with shifting (one smoother block): this run's P1 arrives at 2.688 (+3.4 %) and
-# P2 at 4.754 (-3.5 %), but P1 over other time-step sequences (benchmarks/arrival_spread.py) at 2.887 and
-# 2.863: the arrival is not robustly within 10 %, so it is not tested. The pressure after the impact is
-# robust: 0.400-0.428 rho g H over those sequences, against about 0.26 without shifting.
+# P2 at 4.754 (-3.5 %), but P1 over five time-step sequences (benchmarks/arrival_spread.py) at 2.849 +- 0.095
+# (2.688-2.942; without shifting 2.831 +- 0.098): the arrival is not robustly within 10 %, so it is not
+# tested. The pressure after the impact is robust: 0.400-0.428 rho g H over the five (0.283 mean without).
 
 
 def _mean_over(t, p, lo, hi):

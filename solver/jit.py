@@ -55,7 +55,7 @@ def one_blas_thread():
     core from the run: scene B at d0 = 0.005 with ``amg_pcg`` (12,944 particles, one numba thread,
     100 steps from t = 11.9 s) takes 140 ms a step beside a one-thread run against 49 ms with BLAS on
     one thread (50 against 48 ms on an idle machine). ``jacobi_pcg`` makes no BLAS call of that size
-    below 10,000 water particles. Through threadpoolctl, so it holds whatever has imported NumPy first.
+    below 10,000 water particles. threadpoolctl sets the limit at run time, whichever module loaded BLAS.
     """
     return threadpool_limits(limits=1, user_api="blas")
 

@@ -22,10 +22,10 @@ import numpy as np
 
 from . import ppe
 from .excitation import Excitation
-from .kernels import w
 from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, lattice_kernel_sum, smoothing_length,
                        face_normals, wall_face_points, wall_normals)
 from .jit import unsigned
+from .kernels import w
 from .linsolve import make_solver
 from .neighbours import bin_particles, find_neighbours
 from .operators import (body_collisions, body_wall_collisions, collisions, divergence, interpolate, kernel_sum, pair_quantities,

@@ -162,11 +162,13 @@ FLAT_SPIKE = ("sensor 4's own-peak arrival is set by a spike: over five time-ste
               "experiment's peak the five give 2.642 +- 0.051 (-9.0 %)")
 
 
-# C1 with particle shifting, d0 = 0.01: 2.840 / 2.841 / 2.959 (+16.7, +10.8, +1.9 %): the ordered front
-# arrives later at the wall's foot; the pressure after the impact at sensor 4 (T = 3-4) rises from 0.295 to
-# 0.463 rho g H against the experiment's 0.534.
-SHIFTED_LATE = ("with shifting the front reaches the wall's foot later at d0 = 0.01: sensor 1 at t sqrt(g/H) = "
-                "2.840 (+16.7 %, +13.3 % without), sensor 3 at 2.841 (+10.8 %, +6.2 % without)")
+# C1 with particle shifting, d0 = 0.01: 2.840 / 2.841 / 2.959 (+16.7, +10.8, +1.9 %) in this run; over five
+# time-step sequences (benchmarks/arrival_spread.py) +11.3 / +5.1 / +6.5 % (without shifting +12.2 / +7.4 /
+# +6.6 %). The pressure after the impact at sensor 4 (T = 3-4) rises from 0.295 to 0.463 rho g H here (five
+# sequences: 0.417 against 0.279), the experiment's being 0.534.
+SHIFTED_LATE = ("with shifting this run reaches the wall's foot late at d0 = 0.01: sensor 1 at t sqrt(g/H) = "
+                "2.840 (+16.7 %), sensor 3 at 2.841 (+10.8 %); it is a late one of five time-step sequences, "
+                "whose means are +11.3 and +5.1 % (without shifting +12.2 and +7.4 %)")
 
 
 @pytest.mark.slow

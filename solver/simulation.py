@@ -72,7 +72,6 @@ class Simulation:
         self.nu = scene["fluid"]["nu"]
         self.gravity = scene["gravity"]
         self.sigma0 = lattice_kernel_sum(self.d0, self.h)
-        self._w_d0 = w(self.d0, self.h)  # particle shifting's reference kernel value
         self.excitation = Excitation(scene["excitation"])
         self.solver = make_solver(num["linear_solver"], num["pcg_tolerance"], num["pcg_max_iterations"],
                                   num["amg_smoother_blocks"])
@@ -299,7 +298,7 @@ class Simulation:
         near_surface = surface.copy()
         near_surface[idx[np.repeat(surface, np.diff(ptr.view(np.int64)))]] = True
         dx, dy, du, dv = (np.empty(pa.n) for _ in range(4))
-        particle_shift(ptr, idx, wij, gx, gy, pa.kind, near_surface, pa.u, pa.v, self.volume, self._w_d0,
+        particle_shift(ptr, idx, wij, gx, gy, pa.kind, near_surface, pa.u, pa.v, self.volume, w(self.d0, self.h),
                        self.scene["numerics"]["shifting_coefficient"], self.h, dt, dx, dy, du, dv)
         pa.x += dx
         pa.y += dy

@@ -38,7 +38,8 @@ stability:
   d0: 0.01
   end_time: 3.0
   run_variants: [baseline, baseline_C, beta0.1, beta0.1_own, beta3, amp4x, amp8x, fill5, fill90, cfl0.05, cfl0.5, cfl1,
-                 alpha0, alpha1, pcg1e-3, eta2_1e-2, h1.0, h1.5, shifting, B_C1, B_C2]
+                 alpha0, alpha1, pcg1e-3, eta2_1e-2, h1.0, h1.5, shifting, shifting_amp8x, shifting_fill5,
+                 shifting_cfl0.5, shifting_h1.5, B_C1, B_C2]
   warning: {baseline_fraction: 0.1, factor: 3.0, energy_fraction: 0.01}
   variants:
     baseline: {scene: A, description: "Scene A as in the paper (resonant 1 - cos excitation, A = 0.005 m): the reference."}
@@ -60,6 +61,10 @@ stability:
     h1.0: {scene: A, set: {numerics.h_over_d0: 1.0}, description: "Short smoothing length: few neighbours."}
     h1.5: {scene: A, set: {numerics.h_over_d0: 1.5}, description: "Long smoothing length."}
     shifting: {scene: A, set: {numerics.shifting_coefficient: 2.0}, description: "Particle shifting of Lind et al. (2012), A = 2 (beyond the paper)."}
+    shifting_amp8x: {scene: A, end_time: 4.0, set: {excitation.amplitude: 0.04, numerics.shifting_coefficient: 2.0}, description: "amp8x with particle shifting."}
+    shifting_fill5: {scene: E, end_time: 5.0, set: {fluid.fill_depth: 0.03, excitation.omega: 2.829, numerics.shifting_coefficient: 2.0}, description: "fill5 with particle shifting: does it keep the 3-layer run alive?"}
+    shifting_cfl0.5: {scene: A, set: {numerics.cfl: 0.5, numerics.dt_max: 0.01, numerics.shifting_coefficient: 2.0}, description: "cfl0.5 with particle shifting."}
+    shifting_h1.5: {scene: A, set: {numerics.h_over_d0: 1.5, numerics.shifting_coefficient: 2.0}, description: "h1.5 with particle shifting."}
     B_C1: {scene: B, end_time: 85.0, set: {numerics.wall_pressure: neumann}, description: "The paper's 85 s low-fill run with C1 (completes in the paper)."}
     B_C2: {scene: B, end_time: 85.0, set: {numerics.wall_pressure: dirichlet}, description: "The same with C2 (diverges in the paper)."}
 

@@ -16,18 +16,23 @@ RHO0, G, DEPTH = 1000.0, 9.81, 0.3
 LENGTH = 0.6  # the hydrostatic scene's tank (m)
 
 
-# The paper's scheme (C1, as the issue states the check) and the quietest combination of options beyond
-# the paper (README, known shortfalls; benchmarks/still_tank.py prints the full table).
+# The paper's scheme (C1, as the issue states the check), the quietest combination of options beyond the
+# paper at d0 = 0.01, and the one that meets every criterion at d0 = 0.005 (README, known shortfalls;
+# benchmarks/still_tank.py prints the full table).
 STILL_TANKS = {
     "paper_C1": ["numerics.wall_pressure=neumann"],
     "exact_wall_corrected": ["numerics.wall_pressure=hydrostatic", "numerics.free_surface_gradient=corrected",
                              "numerics.alpha=0.03"],
+    "exact_wall_corrected_symmetric_fine": [
+        "numerics.d0=0.005", "numerics.wall_pressure=hydrostatic", "numerics.free_surface_gradient=corrected",
+        "numerics.pressure_gradient=symmetric", "numerics.alpha=0.02"],
 }
 AT_REST = {
     "paper_C1": "measured 0.11-0.14 sqrt(g d) at d0 = 0.01, carried by the free-surface rows (rms 0.094 m/s in the "
                 "top two rows, 0.018 m/s inside; README, known shortfalls)",
-    "exact_wall_corrected": "measured 0.013 sqrt(g d) at the end, 0.016 over the last 0.5 s: two top-corner "
-                            "particles sliding along the surface (rms 0.0075 m/s in the top two rows, 0.0015 inside)",
+    "exact_wall_corrected": "measured 0.013 sqrt(g d) at the end, 0.016 over the last 0.5 s: a slow instability "
+                            "of the surface rows (rms 0.0075 m/s in the top two rows, 0.0015 inside); at d0 = 0.005 "
+                            "9.7 %",
 }
 
 
@@ -56,8 +61,10 @@ def test_hydrostatic_volume_within_half_percent(hydrostatic):
 
 
 def test_hydrostatic_particles_at_rest(hydrostatic, request):
-    request.applymarker(pytest.mark.xfail(strict=True, reason=AT_REST[hydrostatic.attrs["variant"]]))
-    assert float(hydrostatic.max_speed[-1]) < 0.01 * np.sqrt(G * DEPTH)
+    if hydrostatic.attrs["variant"] in AT_REST:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=AT_REST[hydrostatic.attrs["variant"]]))
+    late = hydrostatic.step_time >= float(hydrostatic.step_time[-1]) - 0.5  # the end, and the last 0.5 s
+    assert float(hydrostatic.max_speed[late].max()) < 0.01 * np.sqrt(G * DEPTH)
 
 
 def zero_crossing_period(t, signal):

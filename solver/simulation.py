@@ -121,6 +121,8 @@ class Simulation:
         self._ax = np.zeros(pa.n)
         self._ay = np.zeros(pa.n)
         self._uncorrected = np.zeros(pa.n, np.bool_)
+        # dx, dy, du, dv of particle shifting; allocated only when it is on
+        self._shift_buffers = tuple(np.empty(pa.n) for _ in range(4)) if num["shifting_coefficient"] > 0 else ()
         self.timers = {"neighbours": 0.0, "assembly": 0.0, "solve": 0.0, "rest": 0.0}
 
     def mechanical_energy(self):
@@ -297,7 +299,7 @@ class Simulation:
         pa = self.particles
         near_surface = surface.copy()
         near_surface[idx[np.repeat(surface, np.diff(ptr.view(np.int64)))]] = True
-        dx, dy, du, dv = (np.empty(pa.n) for _ in range(4))
+        dx, dy, du, dv = self._shift_buffers
         particle_shift(ptr, idx, wij, gx, gy, pa.kind, near_surface, pa.u, pa.v, self.volume, w(self.d0, self.h),
                        self.scene["numerics"]["shifting_coefficient"], self.h, dt, dx, dy, du, dv)
         pa.x += dx

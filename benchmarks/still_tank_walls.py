@@ -1,6 +1,6 @@
 """Which walls make the C1 still tank noisy: C1 on the floor or on the side walls only.
 
-A diagnostic for the README's known shortfalls. It runs config/scenes/hydrostatic.yaml (2 s, d0 = 0.01)
+A diagnostic for docs/shortfalls.md (the still tank). It runs config/scenes/hydrostatic.yaml (2 s, d0 = 0.01)
 with C1 (zero right-hand side) on one set of wall dummies and the exact condition (the hydrostatic row of
 ``numerics.wall_pressure = hydrostatic``) on the other, by overriding the right-hand side type that
 :meth:`solver.simulation.Simulation.pressure_roles` gives the dummies, and prints the criteria of

@@ -12,7 +12,7 @@ def pytest_configure(config):
     so that the two workers fill the two cores instead of four threads contending for them. The thread
     ceiling (``NUMBA_NUM_THREADS``) is left alone, so the tests that compare 1 and 2 threads still run;
     their two OpenMP threads wait passively at barriers, because beside the other worker a spinning
-    thread waits out a scheduler slice at each one (README, speed)."""
+    thread waits out a scheduler slice at each one (docs/speed.md)."""
     if os.environ.get("PYTEST_XDIST_WORKER"):
         os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")  # read when numba starts its threads, below
         import numba

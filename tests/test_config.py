@@ -1,4 +1,5 @@
 """Scene files: defaults, overrides, and one test per kind of mistake (each names the key and value)."""
+import re
 import subprocess
 import sys
 
@@ -150,6 +151,32 @@ def test_readme_documents_every_scene_key():
     missing = [k for k in keys(load_schema()["properties"]) if f"`{k}`" not in readme]
     assert not missing, f"README's scene reference lacks {missing}"
 
+
+
+def _github_anchor(heading):
+    """GitHub's id for a Markdown heading: lower case, punctuation dropped, spaces to hyphens."""
+    text = re.sub(r"[^\w\- ]", "", heading.strip().lower())
+    return text.replace(" ", "-")
+
+
+def test_documentation_links_resolve():
+    """Every relative link in README.md and docs/*.md names a file that exists and, after '#', one of
+    its headings, so moving a section cannot leave a dangling link."""
+    pages = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    broken = []
+    for page in pages:
+        for target in re.findall(r"\]\(([^)\s]+)\)", page.read_text()):
+            if re.match(r"[a-z]+://", target):
+                continue
+            path, _, anchor = target.partition("#")
+            dest = (page.parent / path).resolve() if path else page
+            if not dest.exists():
+                broken.append(f"{page.name}: {target} (no such file)")
+            elif anchor and dest.suffix == ".md":
+                headings = re.findall(r"^#+ (.+)$", dest.read_text(), flags=re.M)
+                if anchor not in {_github_anchor(h) for h in headings}:
+                    broken.append(f"{page.name}: {target} (no such heading)")
+    assert not broken, broken
 
 def test_baffle_over_an_odd_number_of_columns():
     raw = yaml.safe_load(open(SCENES / "D_baffle.yaml"))

@@ -160,7 +160,7 @@ def test_a_particle_sliding_along_the_floor(collision_normal):
     """A particle 0.1 d0 above the floor's face, sliding at 1 m/s, touches the dummy ahead of it
     (0.72 d0 away). Along the pair line that contact takes 37 % of its velocity along the floor and
     throws it up at 0.55 m/s (falling at 0.5 m/s as well, 65 %): a friction of the dummy lattice, which slowed dam-break fronts
-    at coarse d0 (README, known shortfalls). Along the face normal it keeps its speed exactly, and the
+    at coarse d0 (docs/shortfalls.md). Along the face normal it keeps its speed exactly, and the
     floor still stops it falling."""
     from solver.operators import collisions
 

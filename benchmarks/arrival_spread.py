@@ -29,13 +29,21 @@ SCENES = {  # scene file, H, {sensor: end of the first-impact window in t sqrt(g
 }
 
 
+def mean_over_3_to_4(t, p):
+    """Time mean of p over t sqrt(g/H) = 3-4, linearly interpolated: the digitised experiments are
+    sampled unevenly (densest where the curve bends), so a plain mean of their samples is biased
+    (Lobovsky's sensor 3: 0.721 against 0.686 rho g H)."""
+    grid = np.linspace(3.0, 4.0, 101)
+    return float(np.mean(np.interp(grid, t, p)))
+
+
 def experiment(name, height, t_end):
     """The experiment's arrival (tests' definition), half its first peak and its mean over T = 3-4,
     in t sqrt(g/H) and rho g H."""
     ref = load_reference(name)
     t = ref.time_s.to_numpy() / np.sqrt(height / G)
     p = ref.value.to_numpy() / (RHO * G * height)
-    return arrival_time(t, p, 0.5, (0.0, t_end)), 0.5 * p[t <= t_end].max(), p[(t >= 3.0) & (t < 4.0)].mean()
+    return arrival_time(t, p, 0.5, (0.0, t_end)), 0.5 * p[t <= t_end].max(), mean_over_3_to_4(t, p)
 
 
 def main():
@@ -66,7 +74,7 @@ def main():
         for sensor, t_end in windows.items():
             p = ds.pressure.sel(pressure_probe=sensor).values / (RHO * G * height)
             row = (arrival_time(t, p, 0.5, (0.0, t_end)), arrival_time(t, p, 0.5, (0.0, t_end), level=exp[sensor][1]),
-                   float(p[(t >= 3.0) & (t < 4.0)].mean()))
+                   mean_over_3_to_4(t, p))
             results[sensor].append(row)
             print(f"| {interval * 1e3:.2f} ms | {sensor} | {row[0]:.3f} | {row[1]:.3f} | {row[2]:.3f} | "
                   f"{float(ds.attrs['wall_time_s']):.0f} s |", flush=True)

@@ -206,7 +206,7 @@ def reference_table():
     def walk(props, prefix):
         for key, spec in props.items():
             kind = spec.get("type")
-            text = " ".join(spec.get("description", "").split())
+            text = " ".join(spec.get("description", "").split()).replace("|", "\\|")  # a bare | splits a cell
             if kind == "object" or (isinstance(kind, list) and "object" in kind):
                 lines.append(f"| `{prefix}{key}` | {'null' if isinstance(kind, list) else ''} | {text} |")
                 walk(spec.get("properties", {}), f"{prefix}{key}.")

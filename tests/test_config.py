@@ -152,6 +152,16 @@ def test_readme_documents_every_scene_key():
     assert not missing, f"README's scene reference lacks {missing}"
 
 
+def test_readme_scene_reference_is_the_generated_table():
+    """The README's table is `python -m solver reference`'s output as it stands (rerun it and paste
+    after editing the schema); a bare | in a description would split its cell, so it is escaped."""
+    from solver.config import reference_table
+
+    table = reference_table()
+    assert table in (ROOT / "README.md").read_text()
+    assert all(len(re.sub(r"\\\|", "", row).split("|")) == 5 for row in table.splitlines())
+
+
 
 def _github_anchor(heading):
     """GitHub's id for a Markdown heading: lower case, punctuation dropped, spaces to hyphens."""

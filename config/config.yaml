@@ -100,7 +100,7 @@ scenes:
     role: verification
     reference: hydrostatic
   # Validation dam breaks with real data (data/README.md gives the normalisations). Add a name to
-  # run_scenes once its scene file exists; the experiment curves are overlaid and scored.
+  # run_scenes to run it through the study; the experiment curves are overlaid and scored.
   dambreak_lobovsky:
     file: config/scenes/dambreak_lobovsky.yaml
     axes: [bc, d0]

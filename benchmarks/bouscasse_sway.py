@@ -4,7 +4,8 @@ Runs config/scenes/bouscasse_sway.yaml (1 m tank, 0.03 m water, X = 0.07 sin(2.0
 per start condition and compares the elevation at x = 0.05 m with the experiment's over its window,
 t / T = 8.55-11.0 (three bores reach the left wall in it). Printed per run: for each bore, when it
 arrives (eta rising through 0.02 m, the experiment's half crest) and its crest height; the rms error
-over the window as a fraction of the experiment's range; and the wall time. eta is read from the
+over the window (a time mean on the run's samples, with the experiment interpolated onto them) as a
+fraction of the experiment's range; and the wall time. eta is read from the
 still level the gauge saw at t = 0 (a constant gauge offset of a fraction of d0 drops out).
 
     python benchmarks/bouscasse_sway.py [--start tank lab] [--set KEY=VALUE ...] [--nc RUN.nc ...]
@@ -17,7 +18,7 @@ import numpy as np
 import xarray as xr
 
 from solver import load_scene, run
-from solver.validation import arrival_time, load_reference
+from solver.validation import arrival_time, curve_on, load_reference
 
 SCENE = "config/scenes/bouscasse_sway.yaml"
 PERIOD = 2.0 * np.pi / 2.0949  # s
@@ -43,7 +44,8 @@ def compare(ds):
     t, eta = ds.time.values, gauge.values - float(gauge[0])
     if t[-1] < t_ref[-1]:
         raise SystemExit(f"the run ends at {t[-1]:.2f} s, before the experiment's window ({t_ref[-1]:.2f} s)")
-    err = np.interp(t_ref, t, eta) - eta_ref
+    window = (t >= t_ref[0]) & (t <= t_ref[-1])
+    err = eta[window] - curve_on(t_ref, eta_ref, t[window])  # on the run's uniform times, not the digitiser's
     return bores(t_ref, eta_ref), bores(t, eta), float(np.sqrt(np.mean(err**2)) / np.ptp(eta_ref))
 
 

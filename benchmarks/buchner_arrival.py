@@ -3,7 +3,7 @@
 Runs config/scenes/dambreak_buchner.yaml (H = 0.6 m column, 1.9 s) once per wall condition and prints,
 per sensor, the arrival t sqrt(g/H) against the experiment's (Buchner 2002 as in Marrone et al. 2011):
 the first rise through 50 % of the first-impact peak (P1: t sqrt(g/H) <= 4.5, before the plunging
-wave's impact; P2: <= 7.5), for the raw 1 ms signal ("own peak", the definition the Lobovsky test
+wave's impact; P2: <= 6.0, past its run-up hump), for the raw 1 ms signal ("own peak", the definition the Lobovsky test
 uses), and the first rise through half the experiment's peak for the raw signal and its 5 and 10 ms
 centred moving means; then the first peak and the mean over t sqrt(g/H) = 3-4 in units of rho g H.
 
@@ -18,7 +18,7 @@ from solver.validation import arrival_time, load_reference
 
 H, G, RHO = 0.6, 9.81, 1000.0
 SCALE = np.sqrt(H / G)
-WINDOWS = {"P1": (0.0, 4.5 * SCALE), "P2": (0.0, 7.5 * SCALE)}
+WINDOWS = {"P1": (0.0, 4.5 * SCALE), "P2": (0.0, 6.0 * SCALE)}  # as the tests: P1 before the plunging impact, P2 past its run-up hump
 
 
 def arrivals(ds):

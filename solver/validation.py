@@ -4,6 +4,8 @@
 - :func:`peak_arrival` / :func:`arrival_time` -- when a pressure impact arrives at a probe.
 - :func:`load_reference` -- a curve from ``data/reference/`` converted to SI units with the
   normalisations of ``data/README.md``.
+- :func:`curve_on` -- a digitised curve interpolated onto a run's (uniform) sample times, so that a
+  mean or an rms over time weighs every instant alike, not the digitiser's denser points more.
 
 The same arrival definition is applied to the simulated signal and to the experimental curve, so
 the two arrival times are comparable.
@@ -100,6 +102,22 @@ def peak_arrival(ds, probe, threshold=0.5, t_window=(None, None), level=None):
     """:func:`arrival_time` of the pressure probe ``probe`` of a run (s)."""
     series = ds["pressure"].sel(pressure_probe=probe)
     return arrival_time(ds["time"].values, series.values, threshold, t_window, level)
+
+
+
+def curve_on(t_curve, v_curve, t):
+    """``v_curve(t)``: the piecewise-linear curve through ``(t_curve, v_curve)`` at the times ``t``,
+    NaN outside ``[t_curve[0], t_curve[-1]]`` (never extrapolated or clamped).
+
+    Digitised curves are sampled unevenly, densest where they bend (Bouscasse's bores: 52 % of the
+    samples above eta = 0.01 m, 38 % of the time), so a plain mean over their samples is biased; every
+    time mean and rms against a curve is taken on the run's uniform times through this function. A
+    repeated time (a vertical jump of the digitisation) keeps its first value, as ``np.interp`` needs
+    increasing abscissae.
+    """
+    t_curve, v_curve = np.asarray(t_curve, float), np.asarray(v_curve, float)
+    t_unique, first = np.unique(t_curve, return_index=True)
+    return np.interp(np.asarray(t, float), t_unique, v_curve[first], left=np.nan, right=np.nan)
 
 
 # ----------------------------------------------------------------------------- reference data

@@ -13,6 +13,8 @@ import pandas as pd
 import xarray as xr
 import yaml
 
+from solver.validation import curve_on
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import metrics as M  # noqa: E402
 import plotting as P  # noqa: E402
@@ -50,9 +52,13 @@ def series(ds, probe, p, t_min=0.0):
 
 
 def roughness(s, window, dt):
-    """rms(s - moving average of s over ``window``) / max|s| over the defined part."""
+    """rms(s - moving average of s over ``window``) / max|s| over the defined part.
+
+    The average runs over an odd number of samples, 2 round(window / 2 dt) + 1 (11 for 0.1 s at 0.01 s),
+    centred on each sample: an even count would lag it by half a sample, and that lag alone reads a
+    smooth sine as rough (0.0069 instead of 0.0041 at scene A's 6.85 rad/s)."""
     v = s.values[np.isfinite(s.values)]
-    n = max(1, int(round(window / dt)))
+    n = 2 * int(round(window / (2 * dt))) + 1
     if v.size < 3 * n:
         raise Unmeasurable("run too short for the smoothing window")
     smooth = np.convolve(v, np.ones(n) / n, mode="same")
@@ -112,11 +118,12 @@ def claim2(d, config):
         raise Unmeasurable("no experiment for A/P1 (data/experiments/A_P1.csv)")
     te, ve = study.read_experiment(spec)
     out = []
-    for p in (point(a, config, "neumann", d0="coarsest"), point(a, config, "dirichlet")):
+    for p, name in ((point(a, config, "neumann", d0="coarsest"), "C1"), (point(a, config, "dirichlet"), "C2")):
+        require_completed(a, p, name)
         s = series(a, "P1", p)
-        inside = (te >= 0) & (te <= float(s["time"].max()))
-        si = np.interp(te[inside], s["time"].values, s.values)
-        out.append(M.errors(te[inside], si, ve[inside], 0.0, config["output"]["sample_interval"])["nrms"])
+        t = s["time"].values
+        values = np.where(t > 0, s.values, np.nan)  # the t = 0 sample precedes the first pressure solve
+        out.append(M.errors(t, values, curve_on(te, ve, t), 0.0, config["output"]["sample_interval"])["nrms"])
     return (f"nrms vs experiment: C1 d0 = {float(a['d0'].max()):g} m {out[0]:.3g}, C2 d0 = {float(a['d0'].min()):g} m "
             f"{out[1]:.3g}", out[0] < out[1], "reproduced if C1 at the coarsest d0 has the smaller nrms")
 
@@ -153,8 +160,9 @@ def claim4(d, config):
 
 def claim5(d, config):
     e, c, dd = need(d, "E", "C", "D")
-    for ds in (e, c, dd):
+    for ds, p, what in ((e, point(e, config), "E"), (dd, point(dd, config), "D"), (c, point(c, config, beta=0.52), "C")):
         require_time(ds, config, 2.5)
+        require_completed(ds, p, what)  # the peaks after 2 s must cover the same times in all three
     depth = yaml.safe_load(e.attrs["scene"])["fluid"]["fill_depth"]
 
     def amplitudes(ds, p):
@@ -168,8 +176,7 @@ def claim5(d, config):
     ok = 0.05 <= red[0] <= 0.25 and 0.18 <= red[1] <= 0.38 and abs(body[0]) < 0.1 and abs(body[1]) < 0.1
     return (f"t >= 2 s: baffle lowers P3 peak by {100 * red[0]:.1f} %, P4 peak rise by {100 * red[1]:.1f} %; "
             f"body (beta 0.52) changes them by {100 * body[0]:+.1f} %, {100 * body[1]:+.1f} %", ok,
-            "reproduced if the baffle's reductions are 15 +- 10 % and 28 +- 10 % and the body's changes below 10 %"
-            + ("" if all(status(x, point(x, config)) == "completed" for x in (e, dd)) else " [a run did not complete]"))
+            "reproduced if the baffle's reductions are 15 +- 10 % and 28 +- 10 % and the body's changes below 10 %")
 
 
 def claim6(d, config):

@@ -5,7 +5,8 @@ Definitions (written into tables/metrics.{csv,md}):
 - nrms: rms / max|r| (dimensionless);
 - peak, peak_ref: max of s and of r; peak_error: (peak - peak_ref) / |peak_ref|;
 - t_peak, t_peak_ref: the times of those maxima; dt_peak = t_peak - t_peak_ref;
-- rms_aligned: min over time shifts |tau| <= max_shift of rms(s(t + tau) - r(t)), and tau_best.
+- rms_aligned: min over time shifts |tau| <= max_shift of rms(s(t + tau) - r(t)), every shift on the
+  same times (those max_shift inside the compared span), and tau_best.
 """
 import sys
 from pathlib import Path
@@ -23,7 +24,7 @@ DEFINITIONS = [
     ("peak_error", "1", "(peak - peak_ref) / |peak_ref|"),
     ("t_peak, t_peak_ref", "s", "times of the two maxima"),
     ("dt_peak", "s", "t_peak - t_peak_ref"),
-    ("rms_aligned", "unit of the probe", "min over time shifts |tau| <= max_shift of rms(s(t + tau) - r(t)) (phase-aligned)"),
+    ("rms_aligned", "unit of the probe", "min over time shifts |tau| <= max_shift of rms(s(t + tau) - r(t)), every shift on the same times, those max_shift inside the compared span (phase-aligned)"),
     ("tau_best", "s", "the shift giving rms_aligned"),
     ("compared times", "s", "t > 0 (the t = 0 sample precedes the first pressure solve), up to the time both signals reach"),
     ("reference", "-", "experiment (data/ file, interpolated onto its times) if present; exact for verification "
@@ -51,15 +52,19 @@ def errors(t, s, r, max_shift, dt):
     out.update(peak=float(ss[i]), peak_ref=float(rs[j]), t_peak=float(ts[i]), t_peak_ref=float(ts[j]))
     out["peak_error"] = (out["peak"] - out["peak_ref"]) / abs(out["peak_ref"]) if out["peak_ref"] != 0 else np.nan
     out["dt_peak"] = out["t_peak"] - out["t_peak_ref"]
-    best = (out["rms"], 0.0)
+    # Every shift is scored on the same times, those at least max_shift inside the compared span, so
+    # that a shift cannot win by dropping a badly matched start or end.
+    window = (ts >= ts[0] + max_shift) & (ts <= ts[-1] - max_shift)
+    if window.sum() < 2:
+        out["rms_aligned"], out["tau_best"] = out["rms"], 0.0
+        return out
+    best = (np.inf, 0.0)
     shifts = np.arange(-max_shift, max_shift + 0.5 * dt, dt) if max_shift > 0 else [0.0]
     for tau in shifts:
-        shifted = np.interp(ts + tau, ts, ss, left=np.nan, right=np.nan)
-        good = np.isfinite(shifted)
-        if good.sum() >= max(2, ok.sum() // 2):
-            value = float(np.sqrt(np.mean((shifted[good] - rs[good]) ** 2)))
-            if value < best[0]:
-                best = (value, float(tau))
+        shifted = np.interp(ts[window] + tau, ts, ss)
+        value = float(np.sqrt(np.mean((shifted - rs[window]) ** 2)))
+        if value < best[0]:
+            best = (value, float(tau))
     out["rms_aligned"], out["tau_best"] = best
     return out
 

@@ -11,6 +11,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import xarray as xr  # noqa: E402
 import yaml  # noqa: E402
+from solver.validation import curve_on  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import metrics as M  # noqa: E402
@@ -59,11 +60,9 @@ def error_rows(scene, ds, config):
                    "status": str(ds["status"].sel(point).values)}
             if probe in experiments:
                 te, ve = study.read_experiment(experiments[probe])
-                inside = (te >= t[0]) & (te <= t[-1])
-                si = np.interp(te[inside], t, s, left=np.nan, right=np.nan)
-                si[~np.isfinite(np.interp(te[inside], t, np.isfinite(s).astype(float)))] = np.nan
+                r = curve_on(te, ve, t)  # on the run's uniform times: the digitised samples are uneven
                 row.update(reference="experiment", reference_detail=Path(experiments[probe]["file"]).name,
-                           **M.errors(te[inside], si, ve[inside], max_shift, dt))
+                           **M.errors(t, s, r, max_shift, dt))
             elif entry["reference"] == "hydrostatic":
                 exact = np.full_like(t, M.exact_hydrostatic(ds, geometry, probe))
                 row.update(reference="exact", reference_detail="rho0 g (d - y)" if probe in ds["pressure_probe"].values

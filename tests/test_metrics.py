@@ -1,0 +1,64 @@
+"""The study's error measures on signals whose answer is known: the time mean against a digitised
+curve, the phase-aligned rms, and the claims' roughness (workflow/scripts/metrics.py, claims.py)."""
+import sys
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from solver.validation import curve_on
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+from claims import roughness  # noqa: E402
+from metrics import errors  # noqa: E402
+
+DT = 0.01
+
+
+def test_curve_on_weighs_time_not_the_digitisers_points():
+    """A step from 0 to 1 at t = 0.5, digitised with two points before it and nine after: a plain mean
+    of the points is 9/11 = 0.82, the time mean 0.5. Outside the curve's span it is NaN, not clamped;
+    a repeated time (a vertical jump) keeps its first value."""
+    t_curve = np.r_[0.0, 0.5 - 1e-9, np.linspace(0.5, 1.0, 9)]
+    v_curve = np.r_[0.0, 0.0, np.ones(9)]
+    t = np.arange(-0.2, 1.2 + 1e-9, 0.001)
+    v = curve_on(t_curve, v_curve, t)
+    assert np.isnan(v[t < 0]).all() and np.isnan(v[t > 1.0 + 1e-12]).all()
+    assert np.mean(v_curve) == pytest.approx(9 / 11)
+    assert np.mean(v[np.isfinite(v)]) == pytest.approx(0.5, abs=0.002)
+    assert curve_on([0.0, 1.0, 1.0, 2.0], [0.0, 1.0, 5.0, 5.0], [1.0])[0] == 1.0
+
+
+def test_aligned_rms_finds_a_pure_delay():
+    t = np.arange(0.0, 5.0, DT)
+    r = np.sin(2 * np.pi * t)
+    s = np.sin(2 * np.pi * (t - 0.03))  # s lags r by 0.03 s
+    out = errors(t, s, r, max_shift=0.1, dt=DT)
+    assert out["tau_best"] == pytest.approx(0.03, abs=1e-9)
+    assert out["rms_aligned"] < 1e-9 < out["rms"]
+
+
+def test_aligned_rms_does_not_win_by_dropping_a_transient():
+    """s equals r except for a start transient within the first 0.05 s: no shift can do better than
+    none on the common window, so tau_best is 0. (When each shift was scored on its own times, a shift
+    of 0.05 s dropped the transient and scored 0.15 against the true 0.)"""
+    t = np.arange(0.0, 2.0, DT)
+    r = np.sin(2 * np.pi * 0.7 * t)
+    s = r.copy()
+    s[:5] += 5.0
+    out = errors(t, s, r, max_shift=0.1, dt=DT)
+    assert out["tau_best"] == pytest.approx(0.0, abs=1e-12)
+    assert out["rms_aligned"] == pytest.approx(0.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("omega", [6.85, 3.116])  # scenes A and B
+def test_roughness_of_a_sine_is_its_moving_average_residual(omega):
+    """For sin(w t) a centred average of n samples is D sin(w t), D = sin(n w dt / 2) / (n sin(w dt / 2)),
+    so the roughness is (1 - D) / sqrt(2) exactly. An even n (10 for 0.1 s) would lag by half a sample
+    and read 0.0276 instead of 0.0165 at 6.85 rad/s."""
+    t = np.arange(0.0, 20.0, DT)
+    n = 11
+    damping = np.sin(n * omega * DT / 2) / (n * np.sin(omega * DT / 2))
+    assert roughness(xr.DataArray(np.sin(omega * t)), 0.1, DT) == pytest.approx((1 - damping) / np.sqrt(2), rel=0.01)

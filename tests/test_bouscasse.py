@@ -4,9 +4,12 @@ The paper's scheme leaves the bores 0.06-0.08 T late and their crests 21-27 % lo
 table); particle shifting (A = 2, beyond the paper) brings them to the experiment. The comparison is
 ``benchmarks/bouscasse_sway.py``'s: the gauge 0.05 m from the left wall over the experiment's window
 t / T = 8.55-11, each bore's arrival (eta rising through 0.02 m) and crest, and the rms error over the
-window. Tolerances: arrivals within 0.05 T, crests within 15 %, rms error below 20 % of the range;
-measured with three time-step sequences and both starts 0.006-0.039 T, -12 to +10 %, 13.2-14.4 %
-(without shifting 24.5 %).
+window (a time mean on the run's samples). Tolerances: arrivals within 0.05 T, crests within 15 %,
+rms error below 13 % of the range. Measured with three time-step sequences and both starts:
+0.006-0.039 T, -12 to +10 %, 10.4-10.7 %; without shifting 16.4 % (16.7 % from the tank-frame start),
+15.1 % at half the spacing, 16.1 % with flat wall collisions, and 13.6 % with A = 1. The 13 % bar asks
+for more than halving d0 gives; it replaces a bar of 20 % set when the rms was a mean over the
+experiment's unevenly digitised points (which read 13.2-14.4 % shifted and 24.5 % unshifted).
 """
 import sys
 
@@ -42,5 +45,5 @@ def test_shifted_bore_crests_within_15_percent(shifted_sway):
     assert np.all(np.abs(ratio) < 0.15), f"crest errors: {ratio}"
 
 
-def test_shifted_gauge_rms_error_below_20_percent_of_the_range(shifted_sway):
-    assert shifted_sway[2] < 0.20
+def test_shifted_gauge_rms_error_below_13_percent_of_the_range(shifted_sway):
+    assert shifted_sway[2] < 0.13

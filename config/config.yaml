@@ -105,6 +105,7 @@ scenes:
     file: config/scenes/dambreak_lobovsky.yaml
     axes: [bc, d0]
     role: validation
+    sample_interval: 0.001   # the impact rises in about 2 ms
     reference: experiment
     experiments:   # t = T sqrt(H/g), p = P rho g H with H = 0.3 m
       sensor1: {file: data/reference/lobovsky_2014_H300_sensor1_pysph.csv, label: Lobovsky et al. 2014, time_scale: 0.17488, value_scale: 2943.0}
@@ -114,6 +115,7 @@ scenes:
     file: config/scenes/dambreak_buchner.yaml
     axes: [bc, d0]
     role: validation
+    sample_interval: 0.001
     reference: experiment
     experiments:   # t = T sqrt(H/g), p = P rho g H with H = 0.6 m
       P1: {file: data/reference/buchner_2002_dambreak_P1_trixi.csv, label: Buchner 2002, time_scale: 0.24731, value_scale: 5886.0}

@@ -308,13 +308,15 @@ def test_cost_model_does_not_extrapolate_from_one_resolution():
 
 def test_your_own_tank_in_the_study(tmp_path):
     """The README's "Your own tank": the example scene (role own) added to run_scenes runs through the
-    DAG, gets its time-history figure and error rows, and its braking surge piles water at the front."""
+    DAG, gets its time-history figure and error rows, and its braking surge piles water at the front.
+    Its catalogue entry's own sample_interval (5 ms) sets its runs' sampling and its collected time base."""
     results = tmp_path / "results"
     own = tmp_path / "own.yaml"
     own.write_text(yaml.safe_dump({"results_dir": str(results), "run_scenes": ["tanker_braking"],
                                    "sweep": {"d0": [0.02, 0.015]}, "animate": [],
                                    "stability": {"run_variants": []},
-                                   "scenes": {"tanker_braking": {"end_time": 0.9, "snapshot_times": []}}}))
+                                   "scenes": {"tanker_braking": {"end_time": 0.9, "snapshot_times": [],
+                                                                     "sample_interval": 0.005}}}))
     out = snakemake("--configfile", str(CONFIG), str(own), "--cores", "2", "--nolock", timeout=900)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
     assert (results / "figures" / "own_tanker_braking.png").stat().st_size > 10_000
@@ -323,6 +325,7 @@ def test_your_own_tank_in_the_study(tmp_path):
     assert set(errors["reference"]) == {"self", "finest run"}
     with xr.open_dataset(results / "collected" / "scene~tanker_braking.nc") as ds:
         assert (ds["status"] == "completed").all()
+        assert np.allclose(np.diff(ds["time"].values), 0.005)
         late = ds["elevation"].sel(time=slice(0.8, 0.9)).mean("time")  # 0.1 s after the stop; still 0.2 m
         assert (late.sel(gauge="front") > 0.3).all() and (late.sel(gauge="rear") < 0.12).all(), late.values
 

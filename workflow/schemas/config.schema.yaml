@@ -240,6 +240,11 @@ properties:
           type: [number, "null"]
           default: null
           description: The paper's simulated time (s); claims needing a longer run than configured are 'not measurable'.
+        sample_interval:
+          type: [number, "null"]
+          exclusiveMinimum: 0
+          default: null
+          description: "Probe sampling (s) of this scene's runs and of its collected time base; null takes output.sample_interval (the dam breaks need 1 ms: an impact rises in about 2 ms)."
         snapshot_times:
           type: [array, "null"]
           items: {type: number, minimum: 0}

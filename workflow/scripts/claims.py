@@ -98,7 +98,7 @@ def require_completed(ds, p, what):
 
 def claim1(d, config):
     (a,) = need(d, "A")
-    w, dt = config["metrics"]["smoothing_window"], config["output"]["sample_interval"]
+    w, dt = config["metrics"]["smoothing_window"], study.sample_interval(config, "A")
     c1, c2 = point(a, config, "neumann"), point(a, config, "dirichlet")
     require_completed(a, c1, "C1")
     require_completed(a, c2, "C2")
@@ -123,7 +123,7 @@ def claim2(d, config):
         s = series(a, "P1", p)
         t = s["time"].values
         values = np.where(t > 0, s.values, np.nan)  # the t = 0 sample precedes the first pressure solve
-        out.append(M.errors(t, values, curve_on(te, ve, t), 0.0, config["output"]["sample_interval"])["nrms"])
+        out.append(M.errors(t, values, curve_on(te, ve, t), 0.0, study.sample_interval(config, "A"))["nrms"])
     return (f"nrms vs experiment: C1 d0 = {float(a['d0'].max()):g} m {out[0]:.3g}, C2 d0 = {float(a['d0'].min()):g} m "
             f"{out[1]:.3g}", out[0] < out[1], "reproduced if C1 at the coarsest d0 has the smaller nrms")
 
@@ -150,7 +150,7 @@ def claim4(d, config):
     paper_end = config["scenes"]["B"].get("paper_end_time") or 85.0
     if end_time(b) < paper_end:
         raise Unmeasurable(f"runs end at {end_time(b):g} s < {paper_end:g} s ({measured})")
-    w, dt = config["metrics"]["smoothing_window"], config["output"]["sample_interval"]
+    w, dt = config["metrics"]["smoothing_window"], study.sample_interval(config, "B")
     c2_bad = any(status(b, {**point(b, config, "dirichlet"), "d0": float(v)}) != "completed" for v in b["d0"].values)
     r1 = roughness(series(b, "P119", point(b, config, "neumann"), 2 * w), w, dt)
     r2 = roughness(series(b, "P119", point(b, config, "dirichlet"), 2 * w), w, dt) if not c2_bad else np.nan

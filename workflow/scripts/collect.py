@@ -1,7 +1,8 @@
 """Snakemake adapter: combine one scene's runs into one dataset along its sweep dimensions.
 
 Probe time series, tank displacement, body motion and the per-step diagnostics are interpolated onto
-the common time base 0, dt, ..., end_time (dt = config output.sample_interval); beyond the time a run
+the scene's time base 0, dt, ..., end_time (dt = study.sample_interval: the scene's own, else
+output.sample_interval); beyond the time a run
 reached (diverged) they are NaN. Per run: status, reason, time reached, steps, particles, the solver's
 wall time and the benchmark file's wall time, CPU time and peak memory. Particle snapshots stay in the
 run files. Combined with ``xarray.combine_by_coords`` (no dask).
@@ -102,7 +103,7 @@ def reduce_run(path, bench, params, base):
 def main(smk):
     logging.basicConfig(filename=smk.log[0], filemode="w", level=logging.INFO, format="%(message)s")
     log = logging.getLogger("collect")
-    interval = smk.config["output"]["sample_interval"]
+    interval = study.sample_interval(smk.config, smk.wildcards.scene)
     sweep = smk.params.sweep
     parts, first_attrs = [], None
     end_time = None

@@ -131,6 +131,12 @@ def stability_overrides(config, variant):
     return overrides
 
 
+def sample_interval(config, name):
+    """Probe sampling (s) of scene ``name``'s study runs and collected dataset: its own
+    ``sample_interval`` if the catalogue gives one, else ``output.sample_interval``."""
+    return config.get("scenes", {}).get(name, {}).get("sample_interval") or config["output"]["sample_interval"]
+
+
 def scene_overrides(config, name, params, variant=None):
     """The ``key=value`` overrides that turn a scene file into one run of the study (or a stability variant)."""
     if variant is not None:
@@ -143,7 +149,7 @@ def scene_overrides(config, name, params, variant=None):
         overrides.append(f"end_time={entry['end_time']}")
     if entry.get("snapshot_times") is not None:
         overrides.append(f"output.snapshot_times={list(entry['snapshot_times'])}")
-    overrides.append(f"output.sample_interval={config['output']['sample_interval']}")
+    overrides.append(f"output.sample_interval={sample_interval(config, name)}")
     for key, value in (entry.get("set") or {}).items():
         overrides.append(f"{key}={_yaml_value(value)}")
     return overrides

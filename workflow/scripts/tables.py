@@ -44,7 +44,7 @@ def error_rows(scene, ds, config):
     entry = config["scenes"][scene]
     geometry = yaml.safe_load(ds.attrs["scene"])
     experiments = study.experiment_specs(config, scene)
-    dt = config["output"]["sample_interval"]
+    dt = study.sample_interval(config, scene)
     max_shift = config["metrics"]["max_shift"]
     t = ds["time"].values
     rows = []

@@ -20,7 +20,7 @@ import argparse
 import numpy as np
 
 from solver import load_scene, run
-from solver.validation import arrival_time, load_reference
+from solver.validation import arrival_time, load_reference, time_mean
 
 G, RHO = 9.81, 1000.0
 SCENES = {  # scene file, H, {sensor: end of the first-impact window in t sqrt(g/H)}
@@ -30,11 +30,9 @@ SCENES = {  # scene file, H, {sensor: end of the first-impact window in t sqrt(g
 
 
 def mean_over_3_to_4(t, p):
-    """Time mean of p over t sqrt(g/H) = 3-4, linearly interpolated: the digitised experiments are
-    sampled unevenly (densest where the curve bends), so a plain mean of their samples is biased
-    (Lobovsky's sensor 3: 0.721 against 0.686 rho g H)."""
-    grid = np.linspace(3.0, 4.0, 101)
-    return float(np.mean(np.interp(grid, t, p)))
+    """Time mean of p over t sqrt(g/H) = 3-4: the digitised experiments are sampled unevenly, so a
+    plain mean of their samples is biased (Lobovsky's sensor 3: 0.721 against 0.686 rho g H)."""
+    return time_mean(t, p, 3.0, 4.0)
 
 
 def experiment(name, height, t_end):

@@ -14,7 +14,7 @@ import argparse
 import numpy as np
 
 from solver import load_scene, run
-from solver.validation import arrival_time, load_reference
+from solver.validation import arrival_time, load_reference, time_mean
 
 H, G, RHO = 0.6, 9.81, 1000.0
 SCALE = np.sqrt(H / G)
@@ -33,8 +33,7 @@ def arrivals(ds):
         at_level = [arrival_time(t, p.rolling(time=n, center=True).mean().values, 0.5, window, level=level)
                     for n in (1, 5, 10)]
         mid = float(p.sel(time=slice(3 * SCALE, 4 * SCALE)).mean())
-        grid = np.linspace(3 * SCALE, 4 * SCALE, 101)
-        mid_exp = float(np.mean(np.interp(grid, ref.time_s, ref.value)))
+        mid_exp = time_mean(ref.time_s, ref.value, 3 * SCALE, 4 * SCALE)
         rows.append((probe, t_exp / SCALE, own / SCALE, [a / SCALE for a in at_level],
                      float(p.sel(time=slice(0, window[1])).max()) / (RHO * G * H),
                      2 * level / (RHO * G * H), mid / (RHO * G * H), mid_exp / (RHO * G * H)))

@@ -4,8 +4,9 @@
 - :func:`peak_arrival` / :func:`arrival_time` -- when a pressure impact arrives at a probe.
 - :func:`load_reference` -- a curve from ``data/reference/`` converted to SI units with the
   normalisations of ``data/README.md``.
-- :func:`curve_on` -- a digitised curve interpolated onto a run's (uniform) sample times, so that a
-  mean or an rms over time weighs every instant alike, not the digitiser's denser points more.
+- :func:`curve_on` / :func:`time_mean` -- a digitised curve interpolated onto a run's (uniform) sample
+  times, and its mean over a window, so that a mean or an rms over time weighs every instant alike, not
+  the digitiser's denser points more.
 
 The same arrival definition is applied to the simulated signal and to the experimental curve, so
 the two arrival times are comparable.
@@ -104,7 +105,6 @@ def peak_arrival(ds, probe, threshold=0.5, t_window=(None, None), level=None):
     return arrival_time(ds["time"].values, series.values, threshold, t_window, level)
 
 
-
 def curve_on(t_curve, v_curve, t):
     """``v_curve(t)``: the piecewise-linear curve through ``(t_curve, v_curve)`` at the times ``t``,
     NaN outside ``[t_curve[0], t_curve[-1]]`` (never extrapolated or clamped).
@@ -118,6 +118,12 @@ def curve_on(t_curve, v_curve, t):
     t_curve, v_curve = np.asarray(t_curve, float), np.asarray(v_curve, float)
     t_unique, first = np.unique(t_curve, return_index=True)
     return np.interp(np.asarray(t, float), t_unique, v_curve[first], left=np.nan, right=np.nan)
+
+
+def time_mean(t, v, lo, hi, points=101):
+    """Time mean of the curve ``(t, v)`` over ``[lo, hi]``: its :func:`curve_on` values at ``points``
+    evenly spaced times, so an unevenly digitised curve and a run's samples are averaged alike."""
+    return float(np.mean(curve_on(t, v, np.linspace(lo, hi, points))))
 
 
 # ----------------------------------------------------------------------------- reference data

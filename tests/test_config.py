@@ -162,7 +162,6 @@ def test_readme_scene_reference_is_the_generated_table():
     assert all(len(re.sub(r"\\\|", "", row).split("|")) == 5 for row in table.splitlines())
 
 
-
 def _github_anchor(heading):
     """GitHub's id for a Markdown heading: lower case, punctuation dropped, spaces to hyphens."""
     text = re.sub(r"[^\w\- ]", "", heading.strip().lower())
@@ -187,6 +186,7 @@ def test_documentation_links_resolve():
                 if anchor not in {_github_anchor(h) for h in headings}:
                     broken.append(f"{page.name}: {target} (no such heading)")
     assert not broken, broken
+
 
 def test_baffle_over_an_odd_number_of_columns():
     raw = yaml.safe_load(open(SCENES / "D_baffle.yaml"))

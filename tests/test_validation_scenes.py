@@ -24,7 +24,7 @@ import xarray as xr
 from solver import load_scene, run
 from solver.particles import FLUID
 from solver.validation import (REFERENCES, arrival_time, load_reference, peak_arrival,
-                               surge_front)
+                               surge_front, time_mean)
 
 SCENES = Path(__file__).resolve().parent.parent / "config" / "scenes"
 G = 9.81
@@ -300,11 +300,6 @@ def buchner_shifted_run():
 # tested. The pressure after the impact is robust: 0.400-0.428 rho g H over the five (0.283 mean without).
 
 
-def _mean_over(t, p, lo, hi):
-    grid = np.linspace(lo, hi, 101)
-    return float(np.mean(np.interp(grid, t, p)))
-
-
 @pytest.mark.slow
 def test_shifting_brings_the_pressure_after_the_impact_closer_to_the_experiment(buchner_run, buchner_shifted_run):
     """P1 (0.267 H up the far wall) over t sqrt(g/H) = 3-4, after the impact: the paper's scheme gives
@@ -312,8 +307,8 @@ def test_shifting_brings_the_pressure_after_the_impact_closer_to_the_experiment(
     pressures swinging between neighbours; shifting keeps the sheet ordered (measured 0.428)."""
     ref = load_reference("buchner_P1")
     lo, hi = 3 * BU_SCALE, 4 * BU_SCALE
-    exp = _mean_over(ref.time_s, ref.value, lo, hi)
-    paper, shifted = (_mean_over(ds.time.values, ds.pressure.sel(pressure_probe="P1").values, lo, hi)
+    exp = time_mean(ref.time_s, ref.value, lo, hi)
+    paper, shifted = (time_mean(ds.time.values, ds.pressure.sel(pressure_probe="P1").values, lo, hi)
                       for ds in (buchner_run, buchner_shifted_run))
     unit = RHO * G * BU_H
     assert abs(shifted - exp) < abs(paper - exp), (

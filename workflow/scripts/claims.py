@@ -56,7 +56,7 @@ def roughness(s, window, dt):
 
     The average runs over an odd number of samples, 2 round(window / 2 dt) + 1 (11 for 0.1 s at 0.01 s),
     centred on each sample: an even count would lag it by half a sample, and that lag alone reads a
-    smooth sine as rough (0.0069 instead of 0.0041 at scene A's 6.85 rad/s)."""
+    smooth sine as rough (0.0276 instead of 0.0165 at scene A's 6.85 rad/s)."""
     v = s.values[np.isfinite(s.values)]
     n = 2 * int(round(window / (2 * dt))) + 1
     if v.size < 3 * n:

@@ -1,5 +1,7 @@
 # Hydrostatic tank: still water at rest, the exact reference p = rho0 g (d - y).
 # Used to verify the wall pressure conditions and to calibrate alpha (METHOD.md section 1).
+# Cost: about 1,800 water particles at d0 = 0.01 and 7,200 at 0.005; the study's four runs (both d0,
+# C1 and C2, 2 s each) took 0.12 CPU hours together (jacobi_pcg, one thread a run).
 name: hydrostatic
 description: Still water, 0.6 m x 0.3 m, in a 0.6 m x 0.6 m tank; exact reference rho0 g (d - y).
 end_time: 2.0

@@ -6,6 +6,8 @@
 # corner; P2 a wave gauge 0.05 m from the left wall (3 h from it at d0 = 0.01 as the gauge method needs).
 # Cost (measured by benchmarks/bench_step.py figures): about 2,800 particles at d0 = 0.01 and
 # 10,400 at d0 = 0.005; 10 s is 10,000 steps at dt_max = 1e-3.
+# Measured (the study regenerated 2026-12-14: jacobi_pcg, one thread a run, two at a time, job wall time):
+# d0 = 0.01 C1 127 s, C2 93 s; d0 = 0.005 C1 897 s, C2 653 s.
 name: A_high_fill
 description: High fill sloshing at resonance, 0.6 m square tank, 0.3 m water (Koh et al. 2013 set-up).
 end_time: 10.0

@@ -6,8 +6,8 @@
 # bottom (the run-up and impact zone of the travelling bore).
 # Cost: about 3,900 particles at d0 = 0.01 and 13,000 at d0 = 0.005; 85 s is 85,000 or more steps.
 # Measured (one thread a run, two runs at a time, job wall time; README, claims): d0 = 0.01 jacobi_pcg
-# C1 3,214 s, C2 2,552 s (about 121,000 steps); d0 = 0.005 amg_pcg C1 30,175 s (298,747 steps, beside
-# another run; jacobi_pcg predicted 33,700 s by workflow/scripts/predict_cost.py).
+# C1 3,214 s, C2 2,552 s (about 121,000 steps; made before the speed-ups of docs/speed.md);
+# d0 = 0.005 amg_pcg C1 30,175 s (298,747 steps, beside another run).
 name: B_low_fill
 description: Low fill sloshing at resonance, 1.3 m x 0.9 m tank, 0.18 m water (Rafiee et al. 2011 set-up).
 end_time: 85.0

@@ -5,9 +5,10 @@
 # Assumed: the tank, probes and gauge of scene E; the body starts centred on the still surface
 # (centre at y = d, half immersed: the equilibrium draft for beta = 0.5); the density ratio set here is
 # overridden by the study's sweep.
-# Cost: as E plus 78 body particles at d0 = 0.01 (312 at 0.005). Measured (jacobi_pcg, one thread a run,
-# two at a time, job wall time), beta 0.52 / 1.0 / 1.25: d0 = 0.01 C1 212 / 223 / 233 s, C2 190 / 195 /
-# 204 s; d0 = 0.005 C1 1,623 / 1,631 / 1,762 s, C2 858 / 1,002 / 904 s.
+# Cost: as E plus 78 body particles at d0 = 0.01 (312 at 0.005).
+# Measured (the study regenerated 2026-12-14: jacobi_pcg, one thread a run, two at a time, job wall time):
+# beta 0.52 / 1.0 / 1.25: d0 = 0.01 C1 133 / 133 / 136 s, C2 102 / 111 / 119 s; d0 = 0.005 C1 900 / 846 /
+# 912 s, C2 730 / 663 / 683 s.
 name: C_floating_body
 description: Sloshing with a floating body 0.26 m x 0.03 m, 0.6 m square tank, 0.3 m water.
 end_time: 10.0

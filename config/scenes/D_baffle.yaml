@@ -2,8 +2,9 @@
 # (doi:10.1155/2014/765741).
 # Stated: baffle 0.15 m high at the middle of the bottom; tank and excitation as scene C.
 # Assumed: the tank, probes and gauge of scene E; baffle thickness 0.02 m (not given).
-# Cost: as E less the water the baffle displaces. Measured (jacobi_pcg, one thread a run, two at a
-# time, job wall time): d0 = 0.01 C1 247 s, C2 188 s; d0 = 0.005 C1 1,848 s, C2 1,423 s.
+# Cost: as E less the water the baffle displaces.
+# Measured (the study regenerated 2026-12-14: jacobi_pcg, one thread a run, two at a time, job wall time):
+# d0 = 0.01 C1 150 s, C2 92 s; d0 = 0.005 C1 933 s, C2 564 s.
 name: D_baffle
 description: Sloshing with a 0.15 m bottom-mounted baffle at mid-length, 0.6 m square tank, 0.3 m water.
 end_time: 10.0

@@ -4,8 +4,8 @@
 # Derived: L = H = 0.6 m (linear theory w1^2 = g k tanh(k d), k = pi / L gives w1 = 6.86 rad/s).
 # Assumed (the paper shows them only in its figure 1): P1 on the left wall 0.05 m above the bottom
 # corner; P2 a wave gauge 0.05 m from the left wall (3 h from it at d0 = 0.01 as the gauge method needs).
-# Cost (measured by benchmarks/bench_step.py figures): about 2,800 particles at d0 = 0.01 and
-# 10,400 at d0 = 0.005; 10 s is 10,000 steps at dt_max = 1e-3.
+# Cost: 2,824 particles (water and dummies) at d0 = 0.01 and 9,184 at d0 = 0.005; 10 s is 10,000
+# steps at dt_max = 1e-3 (10,340 with C1 at d0 = 0.005, where the CFL limit sometimes governs).
 # Measured (the study regenerated 2026-12-14: jacobi_pcg, one thread a run, two at a time, job wall time):
 # d0 = 0.01 C1 127 s, C2 93 s; d0 = 0.005 C1 897 s, C2 653 s.
 name: A_high_fill

@@ -3,7 +3,7 @@
 # Stated: x = A sin w t, A = 0.004 m, w = 7.4 rad/s, d = 0.5 H; "the same tank" as C and D.
 # Assumed: the 0.6 m x 0.6 m tank of scene A (METHOD.md section 5; the other consistent reading is
 # L = 0.52 m, d = 0.26 m); P3 on the left wall 0.05 m above the bottom; P4 a gauge 0.05 m from it.
-# Cost: about 2,800 particles at d0 = 0.01 and 10,400 at d0 = 0.005; 10 s is 10,000 steps.
+# Cost: 2,824 particles (water and dummies) at d0 = 0.01 and 9,184 at d0 = 0.005; 10 s is 10,000 steps.
 # Measured (the study regenerated 2026-12-14: jacobi_pcg, one thread a run, two at a time, job wall time):
 # d0 = 0.01 C1 134 s, C2 107 s; d0 = 0.005 C1 932 s, C2 629 s.
 name: E_free_sloshing

@@ -11,8 +11,9 @@
 #   exactly the experiment's width; at d0 = 0.01 the lattice rounds it to 0.15 m (+2.7 %).
 # Cost (measured, shared 2-core machine, after the numba cache is warm): d0 = L/15: 450 water + 832
 #   wall particles, 270 steps (dt_max = 1e-3 governs), ~1-3 s (20 s with a cold JIT cache);
-#   d0 = 0.01: 435 + 808; d0 = L/30 (4.87 mm): 1,800 water + ~1,600 wall, 31 s beside two study runs
-#   (completes; front at T = 2.32 15 % ahead of the experiment, against 10 % at L/15).
+#   d0 = 0.01: 435 + 808; d0 = L/30 (4.87 mm): 1,800 water + ~1,600 wall, 93 s with snapshots every
+#   5 ms (completes; front at T = 2.32 11.3 % ahead of the experiment, against 10.2 % at L/15;
+#   docs/verification.md).
 name: dambreak_koshizuka
 description: >
   Dam break after Koshizuka & Oka (1996): water column 0.146 m x 0.292 m in a 0.584 m long tank

@@ -5,7 +5,7 @@
 # Assumed (figure-only in the paper): P119 and P136 on the left wall, 0.12 m and 0.2 m above the
 # bottom (the run-up and impact zone of the travelling bore).
 # Cost: about 3,900 particles at d0 = 0.01 and 13,000 at d0 = 0.005; 85 s is 85,000 or more steps.
-# Measured (README, claims): d0 = 0.01 jacobi_pcg, one thread a run, two at a time, job wall time:
+# Measured (README's claims, docs/claims.md): d0 = 0.01 jacobi_pcg, one thread a run, two at a time, job wall time:
 # C1 3,214 s, C2 2,552 s (about 121,000 steps; made before the speed-ups of docs/speed.md);
 # d0 = 0.005 amg_pcg, outside the study, one thread, resumed across sessions: C1 30,175 s of solver
 # wall time (298,747 steps, mostly beside another run).

@@ -6,7 +6,7 @@
 # bottom (the run-up and impact zone of the travelling bore).
 # Cost: about 3,900 particles at d0 = 0.01 and 13,000 at d0 = 0.005; 85 s is 85,000 or more steps.
 # Measured (README's claims, docs/claims.md): d0 = 0.01 jacobi_pcg, one thread a run, two at a time, job wall time:
-# C1 3,214 s, C2 2,552 s (about 121,000 steps; made before the speed-ups of docs/speed.md);
+# C1 1,578 s, C2 1,222 s (122,911 and 120,272 steps; 3,214 and 2,552 s before the speed-ups);
 # d0 = 0.005 amg_pcg, outside the study, resumed across sessions: C1 30,175 s of solver wall time
 # (298,747 steps, one thread, mostly beside another run), C2 38,380 s (289,129 steps, one or two threads).
 name: B_low_fill

@@ -105,6 +105,7 @@ scenes:
     file: config/scenes/dambreak_lobovsky.yaml
     axes: [bc, d0]
     role: validation
+    sweep: {d0: [0.02, 0.01, 0.005]}   # H/d0 = 15, 30, 60
     sample_interval: 0.001   # the impact rises in about 2 ms
     reference: experiment
     experiments:   # t = T sqrt(H/g), p = P rho g H with H = 0.3 m
@@ -115,6 +116,7 @@ scenes:
     file: config/scenes/dambreak_buchner.yaml
     axes: [bc, d0]
     role: validation
+    sweep: {d0: [0.02, 0.01]}   # H/d0 = 30, 60 (0.005 would be 28,800 water particles)
     sample_interval: 0.001
     reference: experiment
     experiments:   # t = T sqrt(H/g), p = P rho g H with H = 0.6 m
@@ -128,8 +130,19 @@ scenes:
     file: config/scenes/dambreak_koshizuka.yaml
     axes: [bc, d0]
     role: validation
+    sweep: {d0: [0.0146, 0.00973, 0.0073]}   # L/10, L/15, L/20 of the column L = 0.146 m
+    sample_interval: 0.005
     reference: experiment
-    experiments: {}  # surge-front data: compared once the scene exposes a front gauge
+    experiments:   # t = T sqrt(L/(2g)), z = Z L with L = 0.146 m
+      front: {file: data/reference/koshizuka_oka_1996_surge_exp_pysph.csv, label: Koshizuka & Oka 1996, time_scale: 0.086264, value_scale: 0.146}
+  bouscasse_sway:
+    file: config/scenes/bouscasse_sway.yaml
+    axes: [bc, d0]
+    role: validation
+    sweep: {d0: [0.005]}   # 6 layers of the 3 cm water; 0.01 would leave 3
+    reference: experiment
+    experiments:   # t = (t/T) T with T = 2 pi / 2.0949 s; height above the bottom = 0.03 m + eta
+      gauge: {file: data/reference/bouscasse_2013_series5_elevation_pysph.csv, label: Bouscasse et al. 2013, time_scale: 2.99928, value_offset: 0.03}
 
 figures:
   - {name: fig04_high_fill_P1_P2, kind: time_history, scenes: [A], probes: [P1, P2],

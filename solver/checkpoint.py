@@ -54,7 +54,7 @@ def save(path, sim, rec, wall_time):
         "particles": {k: getattr(pa, k).copy() for k in ("x", "y", "u", "v", "p")},
         "body": None if sim.body is None else {k: getattr(sim.body, k) for k in
                                                ("center", "angle", "velocity", "omega")},
-        "recorder": {k: getattr(rec, k) for k in ("times", "pressure", "completeness", "elevation", "body",
+        "recorder": {k: getattr(rec, k) for k in ("times", "pressure", "completeness", "elevation", "front", "body",
                                                   "step_time", "steps", "snapshots")},
     }
     path = Path(path)

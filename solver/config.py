@@ -182,10 +182,10 @@ def _check_physics(scene, base_dir):
                                    and yc - h2 < baffle["height"]):
             refuse("body.center", body["center"], "the body overlaps the baffle")
 
+    names = [p["name"] for kind in ("pressure", "elevation", "front") for p in scene["probes"][kind]]
+    if len(set(names)) != len(names):
+        refuse("probes", names, "probe names must be unique across pressure, elevation and front")
     for kind in ("pressure", "elevation"):
-        names = [p["name"] for p in scene["probes"][kind]]
-        if len(set(names)) != len(names):
-            refuse(f"probes.{kind}", names, "probe names must be unique")
         for k, probe in enumerate(scene["probes"][kind]):
             x, y = probe["x"], probe.get("y", 0.0)
             if not (0.0 <= x <= length and 0.0 <= y <= height):

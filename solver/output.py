@@ -1,7 +1,8 @@
 """CF-style netCDF output of one run (CF conventions 1.10; OpenDrift-like writer).
 
 Dimensions: ``time`` (probe samples, shared by every probe), ``step`` (per-step diagnostics),
-``pressure_probe``, ``gauge``, and ``snapshot`` x ``particle`` for the optional particle snapshots.
+``pressure_probe``, ``gauge``, ``front_gauge`` (only with surge-front gauges), and ``snapshot`` x
+``particle`` for the optional particle snapshots.
 Sweep parameters are scalar coordinates; the resolved scene is stored whole in the ``scene``
 attribute (YAML), with provenance in ``source``, ``history`` and the library versions.
 """

@@ -13,6 +13,8 @@
   through 0.5 (linear interpolation), measured from the tank bottom; 0 when the gauge is dry.
   Gauges should stand at least ``3 h`` from a side wall (the wall is not water); a floating body over
   a gauge is not water either, so the gauge reads the water's surface under it.
+- Surge front (``probes.front``): :func:`solver.validation.front_position` of the fluid particles,
+  the distance from the left wall to the front of the water running along the floor.
 - Beside a baffle a probe sees only its own side (the rule of :func:`solver.operators.hidden_by_baffle`).
 """
 import numpy as np
@@ -21,6 +23,7 @@ from .geometry import baffle_cut
 from .neighbours import bin_particles
 from .operators import interpolate
 from .particles import FLUID
+from .validation import front_position
 
 
 class Probes:
@@ -34,11 +37,14 @@ class Probes:
         self.py = np.array([p["y"] for p in scene["probes"]["pressure"]], float)
         self.elevation_names = [g["name"] for g in scene["probes"]["elevation"]]
         self.gauge_x = np.array([g["x"] for g in scene["probes"]["elevation"]], float)
+        self.front_names = [f["name"] for f in scene["probes"]["front"]]
+        self.front_settings = [(f["floor_layer_d0"], f["max_gap_d0"]) for f in scene["probes"]["front"]]
+        self.d0 = d0
         self.line_y = np.arange(0.0, scene["tank"]["height"] + 0.25 * d0, 0.25 * d0)
         self.cut = baffle_cut(scene)
 
     def sample(self, particles, box):
-        """``(pressure, completeness, elevation)`` arrays for the current particle state."""
+        """``(pressure, completeness, elevation, front)`` arrays for the current particle state."""
         x, y = particles.x, particles.y
         ncx, ncy, _, cell_start, cell_particles = bin_particles(x, y, box, 3.0 * self.h)
         everyone = np.ones(x.size, np.bool_)
@@ -54,7 +60,9 @@ class Probes:
             _, c = interpolate(qx, qy, x, y, particles.p, fluid, self.h, self.volume, *grid)
             for g, column in enumerate(c.reshape(self.gauge_x.size, self.line_y.size)):
                 elevation[g] = surface_height(self.line_y, column)
-        return pressure, completeness, elevation
+        front = np.array([front_position(x[fluid], y[fluid], self.d0, layer, gap)
+                          for layer, gap in self.front_settings])
+        return pressure, completeness, elevation, front
 
 
 def surface_height(y, c, level=0.5):

@@ -44,16 +44,17 @@ class Recorder:
 
     def __init__(self, sim):
         self.sim = sim
-        self.times, self.pressure, self.completeness, self.elevation, self.body = [], [], [], [], []
+        self.times, self.pressure, self.completeness, self.elevation, self.front, self.body = [], [], [], [], [], []
         self.step_time, self.steps = [], {k: [] for k in STEP_DIAGNOSTICS}
         self.snapshots = []
 
     def sample(self):
-        p, c, e = self.sim.sample_probes()
+        p, c, e, f = self.sim.sample_probes()
         self.times.append(self.sim.t)
         self.pressure.append(p)
         self.completeness.append(c)
         self.elevation.append(e)
+        self.front.append(f)
         if self.sim.body is not None:
             self.body.append(self.sim.body.state())
 
@@ -89,6 +90,11 @@ class Recorder:
         ds["probe_x"] = ("pressure_probe", probes.px, {"units": "m", "long_name": "probe x"})
         ds["probe_y"] = ("pressure_probe", probes.py, {"units": "m", "long_name": "probe y"})
         ds["gauge_x"] = ("gauge", probes.gauge_x, {"units": "m", "long_name": "gauge x"})
+        if probes.front_names:  # only dam breaks have one
+            ds = ds.assign_coords(front_gauge=("front_gauge", np.array(probes.front_names, dtype=str),
+                                               {"long_name": "surge-front gauge"}))
+            ds["surge_front"] = (("time", "front_gauge"), np.array(self.front).reshape(n_t, -1),
+                                 {"units": "m", "long_name": "surge front distance from the left wall"})
         ds["tank_displacement"] = ("time", np.array([sim.excitation.displacement(t) for t in self.times]),
                                    {"units": "m", "long_name": "tank sway displacement X(t)"})
         for k, (units, long_name) in STEP_DIAGNOSTICS.items():

@@ -1,6 +1,7 @@
 """Measurements for the validation scenes (dam breaks, shallow-water sway) and their reference data.
 
-- :func:`surge_front` -- the dam-break surge front ``z(t)`` from a run's particle snapshots.
+- :func:`front_position` / :func:`surge_front` -- the dam-break surge front of a particle state, and
+  ``z(t)`` from a run's particle snapshots.
 - :func:`peak_arrival` / :func:`arrival_time` -- when a pressure impact arrives at a probe.
 - :func:`load_reference` -- a curve from ``data/reference/`` converted to SI units with the
   normalisations of ``data/README.md``.
@@ -23,32 +24,38 @@ RHO_REF = 1000.0  # kg m-3
 # ----------------------------------------------------------------------------- surge front
 
 
-def _front_of(x, y, d0, bottom, gap, half_cell):
-    """Front of one snapshot: see :func:`surge_front`."""
-    xs = np.sort(x[y < bottom * d0])
+def front_position(x, y, d0, floor_layer=2.0, max_gap=2.0, half_cell=True):
+    """Surge front (m from the left wall) of one particle state; ``x``, ``y`` the fluid particles'.
+
+    Of the particles in the floor layer (``y < floor_layer * d0``), sorted by ``x``, the front is the
+    last one of the run that starts at the back wall and has no gap wider than ``max_gap * d0``
+    between neighbours in ``x``; particles beyond the first wider gap (isolated droplets or
+    fragments ahead of the bulk) are ignored. With ``half_cell`` the half spacing ``d0 / 2`` that a
+    particle's cell extends beyond its centre is added, so that the front reads the column width
+    ``W`` exactly at t = 0, as in the experiments' ``Z = z / L = 1``. NaN when the floor layer is dry.
+    The solver's front gauge (``probes.front``) samples this during a run.
+    """
+    xs = np.sort(x[y < floor_layer * d0])
     if xs.size == 0:
         return np.nan
-    jumps = np.flatnonzero(np.diff(xs) > gap * d0)
+    jumps = np.flatnonzero(np.diff(xs) > max_gap * d0)
     front = xs[jumps[0]] if jumps.size else xs[-1]
-    return front + (0.5 * d0 if half_cell else 0.0)
+    return float(front + (0.5 * d0 if half_cell else 0.0))
 
 
 def surge_front(ds, bottom=2.0, gap=2.0, half_cell=True):
     """Surge front ``(t, z)`` (s, m) at every particle snapshot of a dam-break run.
 
-    Definition: of the fluid particles in the bottom layer (``y < bottom * d0``), sorted by ``x``, the
-    front is the last particle of the run that starts at the back wall and has no gap wider than
-    ``gap * d0`` between neighbours in ``x``; particles beyond the first wider gap (isolated droplets
-    or fragments ahead of the bulk) are ignored. With ``half_cell`` the half spacing ``d0 / 2`` that a
-    particle's cell extends beyond its centre is added, so that ``z = W`` (the column width) exactly
-    at t = 0, as in the experiment's ``Z = z / L = 1``. ``z`` is measured from the left wall, x = 0.
+    :func:`front_position` of each snapshot, with ``bottom`` and ``gap`` its ``floor_layer`` and
+    ``max_gap`` (in d0). A run with a front gauge (``probes.front``) records the same at every probe
+    sample instead, without snapshots.
     """
     d0 = float(ds["d0"])
     fluid = np.asarray(ds["particle_kind"]) == FLUID
     px = np.asarray(ds["particle_x"])[:, fluid]
     py = np.asarray(ds["particle_y"])[:, fluid]
     t = np.asarray(ds["snapshot_time"], float)
-    z = np.array([_front_of(px[k], py[k], d0, bottom, gap, half_cell) for k in range(t.size)])
+    z = np.array([front_position(px[k], py[k], d0, bottom, gap, half_cell) for k in range(t.size)])
     return t, z
 
 

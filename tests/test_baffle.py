@@ -104,7 +104,7 @@ def test_probes_see_one_side_of_the_baffle(baffle_tank):
     scene["probes"] = dict(sim.scene["probes"], pressure=[{"name": "left_face", "x": left, "y": 0.5 * top},
                                                           {"name": "right_face", "x": right, "y": 0.5 * top}],
                            elevation=[])
-    pressure, completeness, _ = Probes(scene, sim.h).sample(pa, sim.box)
+    pressure, completeness, _, _ = Probes(scene, sim.h).sample(pa, sim.box)
     np.testing.assert_allclose(pressure, [1.0, 2.0], rtol=0, atol=1e-12)
     assert np.all(completeness > 0.4)
 

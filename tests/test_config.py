@@ -88,6 +88,18 @@ def test_probe_outside_tank():
     refused(raw, "probes.pressure[1]", "Pout", "outside the tank")
 
 
+def test_probe_names_are_unique_across_kinds():
+    raw = base()
+    raw["probes"]["front"] = [{"name": raw["probes"]["pressure"][0]["name"]}]
+    refused(raw, "probes", raw["probes"]["pressure"][0]["name"], "unique")
+
+
+def test_front_gauge_with_a_negative_floor_layer():
+    raw = base()
+    raw["probes"]["front"] = [{"name": "front", "floor_layer_d0": -1.0}]
+    refused(raw, "floor_layer_d0", "-1.0")
+
+
 def test_probe_inside_baffle():
     with open(SCENES / "D_baffle.yaml") as f:
         raw = yaml.safe_load(f)

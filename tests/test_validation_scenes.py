@@ -42,14 +42,36 @@ def _scale_ko(t, z):
 
 
 @pytest.fixture(scope="module")
-def ko_front():
-    """Simulated front (T, Z) of the K&O dam break at d0 = L/15, snapshots every 5 ms to T = 2.9."""
+def ko_run():
+    """The K&O dam break at d0 = L/15 to T = 2.9, with snapshots at every 5 ms probe sample."""
     times = [round(0.005 * k, 3) for k in range(51)]  # 0 ... 0.25 s (T = 2.90)
     scene = load_scene(SCENES / "dambreak_koshizuka.yaml",
                        [f"numerics.d0={KO_D0!r}", "end_time=0.25", f"output.snapshot_times={times}"])
     ds = run(scene)
     assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
-    return _scale_ko(*surge_front(ds))
+    return ds
+
+
+@pytest.fixture(scope="module")
+def ko_front(ko_run):
+    """Simulated front (T, Z) from the snapshots."""
+    return _scale_ko(*surge_front(ko_run))
+
+
+def test_front_gauge_records_the_snapshot_front(ko_run):
+    """The solver's front gauge (probes.front, sampled during the run, what the study compares) is the
+    front that surge_front finds in the snapshots taken at the same instants."""
+    t, z = surge_front(ko_run)
+    gauge = ko_run["surge_front"].sel(front_gauge="front")
+    np.testing.assert_array_equal(ko_run["time"].values, t)
+    np.testing.assert_array_equal(gauge.values, z)
+    assert gauge.values[0] == pytest.approx(KO_L, abs=1e-12) and gauge.values[-1] > 3 * KO_L
+
+
+def test_no_front_variable_without_a_front_gauge():
+    scene = load_scene(SCENES / "dambreak_lobovsky.yaml", ["numerics.d0=0.04", "end_time=0.004", "output.snapshot_times=[]"])
+    ds = run(scene)
+    assert "surge_front" not in ds and "front_gauge" not in ds.coords
 
 
 def _ko_errors(front, name, shift=0.0):

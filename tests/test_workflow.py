@@ -68,6 +68,17 @@ def test_run_table_axes_follow_the_scenes():
     assert "scene~A/bc~dirichlet/d0~0.01" in table.index
 
 
+def test_validation_scenes_take_their_own_resolutions():
+    """config/validation.yaml: each experiment at the d0 its catalogue entry lists, with C1 and C2."""
+    config = study.validate_config(study.load_config(CONFIG, ROOT / "config" / "validation.yaml"))
+    table = study.main_runs(study.run_table(config))
+    d0s = {scene: sorted(set(rows["d0"])) for scene, rows in table.groupby("scene")}
+    assert d0s == {"dambreak_koshizuka": [0.0073, 0.00973, 0.0146], "dambreak_lobovsky": [0.005, 0.01, 0.02],
+                   "dambreak_buchner": [0.01, 0.02], "bouscasse_sway": [0.005]}
+    assert set(table["bc"]) == {"neumann", "dirichlet"} and len(table) == 18
+    assert study.experiment_specs(config, "dambreak_koshizuka")["front"]["value_scale"] == 0.146
+
+
 def test_dry_run_lists_exactly_the_applicable_runs():
     runs = simulate_runs(dry_run_jobs())
     assert len(runs) == len(set(runs))
@@ -126,8 +137,10 @@ def test_smoke_dag_exercises_every_rule():
     ({"sweep": {"bc": ["robin"]}}, "robin"),
     ({"scenes": {"A": {"axes": ["bc", "d0", "beta"]}}}, "beta"),
     ({"scenes": {"A": {"file": "config/scenes/missing.yaml"}}}, "missing.yaml"),
+    ({"scenes": {"A": {"sweep": {"beta": [0.5]}}}}, "sweep.beta"),
+    ({"scenes": {"A": {"sweep": {"d0": [-0.01]}}}}, "-0.01"),
 ], ids=["unknown-scene", "misspelt-key", "misspelt-scene-key", "d0-zero", "d0-negative", "bad-bc",
-        "beta-without-body", "missing-scene-file"])
+        "beta-without-body", "missing-scene-file", "scene-sweep-on-undeclared-axis", "scene-sweep-d0-negative"])
 def test_bad_config_stops_before_any_job(tmp_path, bad, needle):
     path = tmp_path / "bad.yaml"
     path.write_text(yaml.safe_dump({"results_dir": str(tmp_path / "results"), **bad}))

@@ -5,8 +5,9 @@
 # Stated: column L = 0.146 m wide, 2L = 0.292 m high, against the left wall; tank 4L = 0.584 m long.
 # Assumed: tank height 0.35 m (not in the source; only the run-up after T ~ 3.3 can reach it, after
 #   the compared window); water at rest at t = 0 (the gate is removed instantly, no gate model).
-# Measured: the front (solver.validation.surge_front) from particle snapshots every 0.02 s up to
-#   end_time = 0.26 s (T = 3.01); end_time = 0.26 s = 3 sqrt(L / (2 g)).
+# Measured: the front gauge `front` (probes.front, solver.validation.front_position) at every probe
+#   sample (5 ms, T = 0.058) up to end_time = 0.26 s = 3 sqrt(L / (2 g)) (T = 3.01); the tests compute
+#   the same from particle snapshots (solver.validation.surge_front).
 # Resolution: use d0 = L / n (n integer, e.g. 0.146 / 15 = 9.733 mm) so that the lattice column has
 #   exactly the experiment's width; at d0 = 0.01 the lattice rounds it to 0.15 m (+2.7 %).
 # Cost (measured, shared 2-core machine, after the numba cache is warm): d0 = L/15: 450 water + 832
@@ -23,6 +24,8 @@ end_time: 0.26
 tank: {length: 0.584, height: 0.35}
 fluid: {fill_depth: 0.292, column_width: 0.146}
 numerics: {d0: 0.01}
+probes:
+  front: [{name: front}]
 output:
-  sample_interval: 0.01
+  sample_interval: 0.005
   snapshot_times: [0.0, 0.02, 0.04, 0.06, 0.08, 0.10, 0.12, 0.14, 0.16, 0.18, 0.20, 0.22, 0.24, 0.26]

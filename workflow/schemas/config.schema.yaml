@@ -231,6 +231,18 @@ properties:
             Reference of the error tables: finest = the finest-resolution run of the selected wall
             condition (experiment files take precedence when present); hydrostatic = the exact
             p = rho0 g (d - y) and elevation d.
+        sweep:
+          type: object
+          additionalProperties: false
+          default: {}
+          description: >
+            This scene's own values of some sweep axes, replacing the study's 'sweep' lists for it (a
+            dam break's resolutions are fractions of its column, a 3 cm shallow layer needs d0 <= 5 mm).
+          properties:
+            d0: {$ref: "#/properties/sweep/properties/d0"}
+            bc: {$ref: "#/properties/sweep/properties/bc"}
+            beta: {$ref: "#/properties/sweep/properties/beta"}
+            solver: {$ref: "#/properties/sweep/properties/solver"}
         end_time:
           type: [number, "null"]
           exclusiveMinimum: 0

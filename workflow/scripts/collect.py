@@ -19,7 +19,7 @@ import yaml
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import study  # noqa: E402
 
-SERIES = ["pressure", "elevation", "probe_completeness", "tank_displacement",
+SERIES = ["pressure", "elevation", "surge_front", "probe_completeness", "tank_displacement",
           "body_x", "body_y", "body_angle", "body_u", "body_v", "body_omega"]
 STATIC = ["probe_x", "probe_y", "gauge_x"]
 STEP = ["dt", "pcg_iterations", "pcg_residual", "n_free_surface", "density_error_mean", "density_error_max",

@@ -29,18 +29,20 @@ def probe_label(probe, series):
     return f"{probe}: {series.name} ({units})" if units and units != "1" else f"{probe}: {series.name}"
 
 
+# (coordinate, variable) of each probe kind; a scene without surge-front gauges has no front_gauge
+PROBE_KINDS = [("pressure_probe", "pressure"), ("gauge", "elevation"), ("front_gauge", "surge_front")]
+
+
 def probe_series(ds, probe):
-    """The variable holding ``probe`` (pressure probe or gauge), selected at that probe."""
-    if probe in ds["pressure_probe"].values:
-        return ds["pressure"].sel(pressure_probe=probe)
-    if probe in ds["gauge"].values:
-        return ds["elevation"].sel(gauge=probe)
-    raise KeyError(f"scene {ds.attrs['scene_name']}: no probe or gauge named {probe!r} "
-                   f"(pressure probes {list(ds['pressure_probe'].values)}, gauges {list(ds['gauge'].values)})")
+    """The variable holding ``probe`` (pressure probe, wave gauge or surge-front gauge), selected at it."""
+    for coord, var in PROBE_KINDS:
+        if coord in ds.coords and probe in ds[coord].values:
+            return ds[var].sel({coord: probe})
+    raise KeyError(f"scene {ds.attrs['scene_name']}: no probe or gauge named {probe!r} (it has {all_probes(ds)})")
 
 
 def all_probes(ds):
-    return [str(p) for p in ds["pressure_probe"].values] + [str(g) for g in ds["gauge"].values]
+    return [str(p) for coord, _ in PROBE_KINDS if coord in ds.coords for p in ds[coord].values]
 
 
 def sweep_points(ds):

@@ -38,6 +38,11 @@ def failed_dataset(scene, reason):
     ds["probe_x"] = ("pressure_probe", [p["x"] for p in scene["probes"]["pressure"]], {"units": "m"})
     ds["probe_y"] = ("pressure_probe", [p["y"] for p in scene["probes"]["pressure"]], {"units": "m"})
     ds["gauge_x"] = ("gauge", [g["x"] for g in scene["probes"]["elevation"]], {"units": "m"})
+    fronts = [f["name"] for f in scene["probes"]["front"]]
+    if fronts:
+        ds = ds.assign_coords(front_gauge=("front_gauge", np.array(fronts, dtype=str)))
+        ds["surge_front"] = (("time", "front_gauge"), np.full((1, len(fronts)), np.nan),
+                             {"units": "m", "long_name": "surge front distance from the left wall"})
     if scene["body"] is not None:
         for k in ("x", "y", "angle", "u", "v", "omega"):
             ds[f"body_{k}"] = ("time", [np.nan], {"units": "rad" if k == "angle" else "m", "long_name": f"body {k}"})

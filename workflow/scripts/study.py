@@ -206,12 +206,17 @@ def run_table(config, check_scenes=True):
         if "beta" in axes and base["body"] is None:
             raise StudyConfigError(f"config: scene {name!r} declares the axis 'beta' (density ratio) but "
                                    f"{entry['file']} has no body")
+        values = {axis: entry["sweep"].get(axis) or config["sweep"].get(axis) for axis in axes}
         for axis in axes:
-            if not config["sweep"].get(axis):
+            if not values[axis]:
                 raise StudyConfigError(f"config: scene {name!r} declares the axis {axis!r} but sweep.{axis} is empty")
+        unused = sorted(set(entry["sweep"]) - set(axes))
+        if unused:
+            raise StudyConfigError(f"config: scene {name!r} has its own sweep.{unused[0]} but does not declare "
+                                   f"the axis {unused[0]!r} (axes {axes})")
         combos = [{}]
         for axis in [a for a in AXIS_ORDER if a in axes]:
-            combos = [{**c, axis: v} for c in combos for v in config["sweep"][axis]]
+            combos = [{**c, axis: v} for c in combos for v in values[axis]]
         for params in combos:
             if check_scenes:
                 resolved[run_id(name, params)] = resolve_scene(config, name, params)

@@ -109,9 +109,12 @@ scenes:
     sample_interval: 0.001   # the impact rises in about 2 ms
     reference: experiment
     experiments:   # t = T sqrt(H/g), p = P rho g H with H = 0.3 m
-      sensor1: {file: data/reference/lobovsky_2014_H300_sensor1_pysph.csv, label: Lobovsky et al. 2014, time_scale: 0.17488, value_scale: 2943.0}
-      sensor3: {file: data/reference/lobovsky_2014_H300_sensor3_pysph.csv, label: Lobovsky et al. 2014, time_scale: 0.17488, value_scale: 2943.0}
-      sensor4: {file: data/reference/lobovsky_2014_H300_sensor4_pysph.csv, label: Lobovsky et al. 2014, time_scale: 0.17488, value_scale: 2943.0}
+      sensor1: {file: data/reference/lobovsky_2014_H300_sensor1_pysph.csv, label: Lobovsky et al. 2014, time_scale: 0.17488, value_scale: 2943.0,
+                criteria: [{kind: arrival, window: [0.0, 4.0], tolerance: 0.1}, {kind: mean, window: [3.0, 4.0]}]}
+      sensor3: {file: data/reference/lobovsky_2014_H300_sensor3_pysph.csv, label: Lobovsky et al. 2014, time_scale: 0.17488, value_scale: 2943.0,
+                criteria: [{kind: arrival, window: [0.0, 4.0], tolerance: 0.1}, {kind: mean, window: [3.0, 4.0]}]}
+      sensor4: {file: data/reference/lobovsky_2014_H300_sensor4_pysph.csv, label: Lobovsky et al. 2014, time_scale: 0.17488, value_scale: 2943.0,
+                criteria: [{kind: arrival, window: [0.0, 4.0], tolerance: 0.1}, {kind: mean, window: [3.0, 4.0]}]}
   dambreak_buchner:
     file: config/scenes/dambreak_buchner.yaml
     axes: [bc, d0]
@@ -120,8 +123,10 @@ scenes:
     sample_interval: 0.001
     reference: experiment
     experiments:   # t = T sqrt(H/g), p = P rho g H with H = 0.6 m
-      P1: {file: data/reference/buchner_2002_dambreak_P1_trixi.csv, label: Buchner 2002, time_scale: 0.24731, value_scale: 5886.0}
-      P2: {file: data/reference/buchner_2002_dambreak_P2_trixi.csv, label: Buchner 2002, time_scale: 0.24731, value_scale: 5886.0}
+      P1: {file: data/reference/buchner_2002_dambreak_P1_trixi.csv, label: Buchner 2002, time_scale: 0.24731, value_scale: 5886.0,
+          criteria: [{kind: arrival, window: [0.0, 4.5], tolerance: 0.1}, {kind: mean, window: [3.0, 4.0]}]}
+      P2: {file: data/reference/buchner_2002_dambreak_P2_trixi.csv, label: Buchner 2002, time_scale: 0.24731, value_scale: 5886.0,
+          criteria: [{kind: arrival, window: [0.0, 6.0], tolerance: 0.1}]}
   tanker_braking:   # the README's example of your own tank ("Your own tank"); add it to run_scenes to run it
     file: config/scenes/tanker_braking.yaml
     axes: [bc, d0]
@@ -134,7 +139,8 @@ scenes:
     sample_interval: 0.005
     reference: experiment
     experiments:   # t = T sqrt(L/(2g)), z = Z L with L = 0.146 m
-      front: {file: data/reference/koshizuka_oka_1996_surge_exp_pysph.csv, label: Koshizuka & Oka 1996, time_scale: 0.086264, value_scale: 0.146}
+      front: {file: data/reference/koshizuka_oka_1996_surge_exp_pysph.csv, label: Koshizuka & Oka 1996, time_scale: 0.086264, value_scale: 0.146,
+             criteria: [{kind: front, until: 2.5, tolerance: 0.1}]}
   bouscasse_sway:
     file: config/scenes/bouscasse_sway.yaml
     axes: [bc, d0]
@@ -142,7 +148,8 @@ scenes:
     sweep: {d0: [0.005]}   # 6 layers of the 3 cm water; 0.01 would leave 3
     reference: experiment
     experiments:   # t = (t/T) T with T = 2 pi / 2.0949 s; height above the bottom = 0.03 m + eta
-      gauge: {file: data/reference/bouscasse_2013_series5_elevation_pysph.csv, label: Bouscasse et al. 2013, time_scale: 2.99928, value_offset: 0.03}
+      gauge: {file: data/reference/bouscasse_2013_series5_elevation_pysph.csv, label: Bouscasse et al. 2013, time_scale: 2.99928, value_offset: 0.03,
+             criteria: [{kind: rms_of_range}]}
 
 figures:
   - {name: fig04_high_fill_P1_P2, kind: time_history, scenes: [A], probes: [P1, P2],

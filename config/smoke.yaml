@@ -12,6 +12,9 @@ sweep:
 select:
   beta: 0.52
 
+# the paper's scenes, the hydrostatic verification and one validation scene (a few seconds a run)
+run_scenes: [A, B, C, D, E, hydrostatic, dambreak_koshizuka]
+
 scenes:
   A: {end_time: 0.5, snapshot_times: [0.25, 0.5]}
   B: {end_time: 0.5, snapshot_times: [0.25, 0.5]}
@@ -19,6 +22,7 @@ scenes:
   D: {end_time: 0.4, snapshot_times: [0.2, 0.4]}
   E: {end_time: 0.4, snapshot_times: [0.2, 0.4]}
   hydrostatic: {end_time: 0.3}
+  dambreak_koshizuka: {sweep: {d0: [0.0292, 0.0146]}}   # L/5, L/10; the surge front to T = 3
 
 stability:                     # two cheap variants so that CI runs the stability rules, and B_C1 cut to
   d0: 0.02                     # the smoke's B (the study's B at the stability d0): it reads that run

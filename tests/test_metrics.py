@@ -1,5 +1,6 @@
 """The study's error measures on signals whose answer is known: the time mean against a digitised
-curve, the phase-aligned rms, and the claims' roughness (workflow/scripts/metrics.py, claims.py)."""
+curve, the phase-aligned rms, the claims' roughness and the validation criteria
+(workflow/scripts/metrics.py, claims.py, validation_table.py)."""
 import sys
 
 import numpy as np
@@ -13,6 +14,7 @@ from conftest import ROOT
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 from claims import roughness  # noqa: E402
 from metrics import errors  # noqa: E402
+from validation_table import criterion_end, evaluate  # noqa: E402
 
 DT = 0.01
 
@@ -62,3 +64,31 @@ def test_roughness_of_a_sine_is_its_moving_average_residual(omega):
     n = 11
     damping = np.sin(n * omega * DT / 2) / (n * np.sin(omega * DT / 2))
     assert roughness(xr.DataArray(np.sin(omega * t)), 0.1, DT) == pytest.approx((1 - damping) / np.sqrt(2), rel=0.01)
+
+
+def test_validation_arrival_is_the_50_percent_rise_of_each_signal():
+    """A run rising from 0 to 2 over [2.0, 2.2] against an experiment rising from 0 to 1 over [2.2, 2.4]:
+    each is timed at half its own peak, 2.1 and 2.3, so the error is 2.1 / 2.3 - 1 = -8.7 %."""
+    t = np.arange(0.0, 4.0 + 1e-9, 0.001)
+    run = np.interp(t, [2.0, 2.2], [0.0, 2.0])
+    te, ve = np.array([0.0, 2.2, 2.4, 4.0]), np.array([0.0, 0.0, 1.0, 1.0])
+    t_run, t_exp, err = evaluate({"kind": "arrival", "window": [0.0, 4.0]}, t, run, te, ve)
+    assert (t_run, t_exp) == (pytest.approx(2.1, abs=1e-6), pytest.approx(2.3, abs=1e-6))
+    assert err == pytest.approx(2.1 / 2.3 - 1, abs=1e-6)
+
+
+def test_validation_mean_front_and_rms_criteria():
+    t = np.arange(0.0, 4.0 + 1e-9, 0.01)
+    m_run, m_exp, err = evaluate({"kind": "mean", "window": [3.0, 4.0]}, t, np.full(t.size, 0.3),
+                                 np.array([0.0, 4.0]), np.array([0.6, 0.6]))
+    assert (m_run, m_exp, err) == (pytest.approx(0.3), pytest.approx(0.6), pytest.approx(-0.5))
+    # front z = 1 + t against points (0, 1), (1, 2.2), (2, 2.5), (3, 5): errors 0, -9.1 %, +20 %; the
+    # point at t = 3 lies beyond until = 2.5, so the worst is +20 % at t = 2, and the run must reach 2
+    te, ve = np.array([0.0, 1.0, 2.0, 3.0]), np.array([1.0, 2.2, 2.5, 5.0])
+    criterion = {"kind": "front", "until": 2.5}
+    assert evaluate(criterion, t, 1.0 + t, te, ve) == (pytest.approx(3.0), pytest.approx(2.5), pytest.approx(0.2))
+    assert criterion_end(criterion, te) == 2.0
+    # a constant offset of 0.1 over an experiment spanning 2: rms / range = 0.05
+    te, ve = np.array([1.0, 3.0]), np.array([-1.0, 1.0])
+    value, _, err = evaluate({"kind": "rms_of_range"}, t, curve_on(te, ve, t) + 0.1, te, ve)
+    assert value == err == pytest.approx(0.05)

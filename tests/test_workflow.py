@@ -120,7 +120,7 @@ def test_dry_run_with_the_slurm_profile():
 def test_smoke_dag_exercises_every_rule():
     jobs = dry_run_jobs(SMOKE)
     for rule in ("simulate", "collect", "figure_series", "figure_snapshots", "animate", "tables", "claims",
-                 "predict_cost", "simulate_stability", "stability_table", "stability_figure"):
+                 "validation", "predict_cost", "simulate_stability", "stability_table", "stability_figure"):
         assert jobs.get(rule) is not None, f"the smoke DAG does not run rule {rule}"
     runs = simulate_runs(jobs)
     betas = {r.split("beta~")[1] for r in runs if "beta~" in r}
@@ -192,11 +192,16 @@ def test_smoke_dag_end_to_end(tmp_path):
             if scene in BODY_SCENES:
                 assert "body_y" in ds and ds["body_y"].attrs["units"] == "m"
 
-    figures = [f["name"] for f in config["figures"]] + ["error_vs_walltime"]
+    validation = pd.read_csv(results / "tables" / "validation.csv")  # the K&O front, L/5 and L/10
+    assert set(validation["scene"]) == {"dambreak_koshizuka"} and len(validation) == 4
+    assert validation["verdict"].isin(["within", "outside"]).all() and np.isfinite(validation["error"]).all()
+
+    figures = [f["name"] for f in config["figures"]] + ["error_vs_walltime", "validation_vs_walltime",
+                                                         "validation_dambreak_koshizuka"]
     for name in figures:
         for ext in ("png", "pdf"):
             assert (results / "figures" / f"{name}.{ext}").stat().st_size > 1000, (name, ext)
-    for name in ("runs", "errors", "metrics", "claims", "cost", "cost_prediction"):
+    for name in ("runs", "errors", "metrics", "claims", "cost", "cost_prediction", "validation"):
         for ext in ("csv", "md"):
             assert (results / "tables" / f"{name}.{ext}").stat().st_size > 50, (name, ext)
     gifs = list((results / "animations").rglob("*.gif"))

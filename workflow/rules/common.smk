@@ -190,8 +190,24 @@ def collected_files(wildcards=None):
     return [f"{R}/collected/scene~{s}.nc" for s in SCENES]
 
 
+#: scenes whose experiments carry validation criteria (config scenes.<S>.experiments.<probe>.criteria)
+VALIDATED = [s for s in SCENES if any(spec.get("criteria") for spec in experiment_files(s).values())]
+
+
+def validated_collected_files(wildcards=None):
+    return [f"{R}/collected/scene~{s}.nc" for s in VALIDATED]
+
+
+def validation_targets():
+    """The validation table and its figure, when a scene with criteria runs (nothing otherwise)."""
+    if not VALIDATED:
+        return []
+    return [f"{R}/tables/validation.{ext}" for ext in ("csv", "md")] + figure_outputs(["validation_vs_walltime"])
+
+
 def all_targets():
     targets = collected_files()
+    targets += validation_targets()
     targets += figure_outputs(list(FIGURES) + ["error_vs_walltime"])
     targets += [f"{R}/tables/{t}.{ext}" for t in TABLES + ["cost_prediction"] for ext in ("csv", "md")]
     targets += [f"{R}/animations/{selected_run(s)}.gif" for s in config["animate"] if s in SCENES]

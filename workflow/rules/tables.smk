@@ -1,5 +1,6 @@
 # Tables (CSV + Markdown): runs, errors against the references, metric definitions, the paper's
-# claims, error against cost (with its figure), and the predicted cost of the full study.
+# claims, error against cost (with its figure), the validation criteria against the experiments (with
+# theirs; only when a scene with criteria runs), and the predicted cost of the full study.
 
 
 rule tables:
@@ -24,6 +25,25 @@ rule tables:
         f"{R}/tables/tables.log",
     script:
         "../scripts/tables.py"
+
+
+rule validation:
+    input:
+        collected=validated_collected_files,
+        experiments=all_experiment_files,
+    output:
+        csv=report(f"{R}/tables/validation.csv", caption="../report/validation.rst", category="Tables",
+                   labels={"table": "validation"}),
+        md=f"{R}/tables/validation.md",
+        png=report(f"{R}/figures/validation_vs_walltime.png", caption="../report/validation.rst",
+                   category="Figures", subcategory="Accuracy and cost", labels={"figure": "validation_vs_walltime"}),
+        pdf=f"{R}/figures/validation_vs_walltime.pdf",
+    params:
+        scenes=VALIDATED,
+    log:
+        f"{R}/tables/validation.log",
+    script:
+        "../scripts/validation_table.py"
 
 
 rule claims:

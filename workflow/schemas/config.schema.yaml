@@ -283,3 +283,26 @@ properties:
               time_shift: {type: number, default: 0.0}
               value_scale: {type: number, default: 1.0, description: "value = value_scale * column 2 + value_offset (SI)."}
               value_offset: {type: number, default: 0.0}
+              criteria:
+                type: array
+                default: []
+                description: >
+                  What the validation table (tables/validation.*) judges on this series, in the CSV's own
+                  units: arrival (first rise through 50 % of the largest value within window), front
+                  (worst relative error at the experiment's points up to until), mean (time mean over
+                  window), rms_of_range (rms error over the experiment's span / its range). Met when the
+                  relative error is within tolerance (null: reported only). workflow/scripts/validation_table.py.
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [kind]
+                  properties:
+                    kind: {enum: [arrival, front, mean, rms_of_range]}
+                    window: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+                    until: {type: number}
+                    tolerance: {type: [number, "null"], exclusiveMinimum: 0, default: null}
+                  allOf:
+                    - if: {properties: {kind: {enum: [arrival, mean]}}}
+                      then: {required: [window]}
+                    - if: {properties: {kind: {const: front}}}
+                      then: {required: [until]}

@@ -142,6 +142,59 @@ def run_label(ds):
     return f"{ds.attrs.get('scene_name', '')}\n" + ", ".join(parts)
 
 
+def cost_panels(rows, value, group_by, ylabel, outputs, title=None, tolerance=None):
+    """Error against cost: one panel per ``group_by`` key, ``rows[value]`` against the job wall time,
+    marker by wall condition, colour by d0, hollow when the run did not complete, a grey line from the
+    coarse run to the fine one of the same settings, and a dashed line at ``rows[tolerance]`` if given.
+    ``title(key, group)`` names a panel (default: the key's parts)."""
+    usable = rows[np.isfinite(rows[value].astype(float))] if len(rows) else rows
+    panels = usable.groupby(group_by, sort=False) if len(usable) else []
+    n = max(len(panels), 1)
+    cols = min(3, n)
+    nrows = int(np.ceil(n / cols))
+    fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.2 * nrows), squeeze=False)
+    d0s = sorted(rows["d0"].dropna().unique()) if len(rows) else []
+    markers = {"neumann": "o", "dirichlet": "s", "hydrostatic": "^"}
+    for ax, (key, group) in zip(axes.ravel(), panels):
+        key = key if isinstance(key, tuple) else (key,)
+        settings = [group["bc"]] + ([group["beta"].fillna(-1.0)] if "beta" in group else [])
+        for _, path in group.groupby(settings):
+            path = path.sort_values("d0", ascending=False)
+            if len(path) > 1:
+                ax.plot(path["job_wall_time_s"], path[value], color="0.75", lw=0.8, zorder=1)
+        for _, r in group.iterrows():
+            colour = f"C{d0s.index(r['d0']) if r['d0'] in d0s else 0}"
+            face = colour if r["status"] == "completed" else "none"
+            ax.scatter(r["job_wall_time_s"], r[value], marker=markers.get(r["bc"], "x"), edgecolors=colour,
+                       facecolors=face, zorder=2)
+        if tolerance is not None and np.isfinite(group[tolerance].astype(float)).any():
+            ax.axhline(float(group[tolerance].max()), color="k", ls="--", lw=0.8, zorder=0)
+        ax.set_title(title(key, group) if title else ", ".join(str(k) for k in key), fontsize=8)
+        ax.set_xlabel("job wall time (s)")
+        ax.set_ylabel(ylabel)
+        walls = group["job_wall_time_s"].to_numpy(float)
+        if (walls > 0).all() and walls.max() > 10 * walls.min():
+            ax.set_xscale("log")
+        errs = group[value].to_numpy(float)
+        if (errs > 0).all() and errs.max() > 10 * errs.min():
+            ax.set_yscale("log")
+    for ax in axes.ravel()[len(panels):]:
+        ax.axis("off")
+    if len(panels) == 0:
+        axes[0, 0].text(0.5, 0.5, "no run with a finite error", ha="center", va="center")
+    present = set(usable["bc"]) if len(usable) else set()
+    handles = [plt.Line2D([], [], ls="", marker=m, color="k", label=study.BC_LABELS.get(b, b))
+               for b, m in markers.items() if b in present]
+    handles += [plt.Line2D([], [], ls="", marker="o", color=f"C{k}", label=f"d0 = {d:g} m") for k, d in enumerate(d0s)]
+    handles += [plt.Line2D([], [], ls="", marker="o", mfc="none", color="k", label="not completed"),
+                plt.Line2D([], [], color="0.75", lw=0.8, label="same settings, d0 refined")]
+    if tolerance is not None:
+        handles.append(plt.Line2D([], [], color="k", ls="--", lw=0.8, label="tolerance"))
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=7, bbox_to_anchor=(0.5, -0.02))
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    save(fig, outputs)
+
+
 def save(fig, outputs):
     """Save to every output path (PNG and PDF)."""
     for path in outputs:

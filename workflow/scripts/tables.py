@@ -3,15 +3,11 @@ error-against-wall-time figure, from every collected scene dataset."""
 import sys
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-import xarray as xr  # noqa: E402
-import yaml  # noqa: E402
-from solver.validation import curve_on  # noqa: E402
+import numpy as np
+import pandas as pd
+import xarray as xr
+import yaml
+from solver.validation import curve_on
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import metrics as M  # noqa: E402
@@ -95,46 +91,8 @@ def reference_label(rows):
 
 def error_vs_walltime(errors, outputs):
     usable = errors[(errors["reference"] != "self") & np.isfinite(errors["nrms"].astype(float))]
-    panels = usable.groupby(["scene", "probe"], sort=False)
-    n = max(len(panels), 1)
-    cols = min(3, n)
-    rows = int(np.ceil(n / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
-    d0s = sorted(errors["d0"].dropna().unique())
-    markers = {"neumann": "o", "dirichlet": "s", "hydrostatic": "^"}
-    for ax, ((scene, probe), group) in zip(axes.ravel(), panels):
-        # one grey line per wall condition (and density ratio) from the coarse run to the fine one
-        for _, path in group.groupby([group["bc"], group["beta"].fillna(-1.0)]):
-            path = path.sort_values("d0", ascending=False)
-            if len(path) > 1:
-                ax.plot(path["job_wall_time_s"], path["nrms"], color="0.75", lw=0.8, zorder=1)
-        for _, r in group.iterrows():
-            colour = f"C{d0s.index(r['d0']) if r['d0'] in d0s else 0}"
-            face = colour if r["status"] == "completed" else "none"
-            ax.scatter(r["job_wall_time_s"], r["nrms"], marker=markers.get(r["bc"], "x"), edgecolors=colour,
-                       facecolors=face, zorder=2)
-        ax.set_title(f"scene {scene}, {probe} (vs {reference_label(group)})", fontsize=8)
-        ax.set_xlabel("job wall time (s)")
-        ax.set_ylabel("nrms error (1)")
-        walls = group["job_wall_time_s"].to_numpy(float)
-        if (walls > 0).all() and walls.max() > 10 * walls.min():
-            ax.set_xscale("log")
-        errs = group["nrms"].to_numpy(float)
-        if (errs > 0).all() and errs.max() > 10 * errs.min():
-            ax.set_yscale("log")
-    for ax in axes.ravel()[len(panels):]:
-        ax.axis("off")
-    if len(panels) == 0:
-        axes[0, 0].text(0.5, 0.5, "no run with a finite error", ha="center", va="center")
-    present = set(usable["bc"])
-    handles = [plt.Line2D([], [], ls="", marker=m, color="k", label=study.BC_LABELS.get(b, b))
-               for b, m in markers.items() if b in present]
-    handles += [plt.Line2D([], [], ls="", marker="o", color=f"C{k}", label=f"d0 = {d:g} m") for k, d in enumerate(d0s)]
-    handles += [plt.Line2D([], [], ls="", marker="o", mfc="none", color="k", label="not completed"),
-                plt.Line2D([], [], color="0.75", lw=0.8, label="same settings, d0 refined")]
-    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=7, bbox_to_anchor=(0.5, -0.02))
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
-    P.save(fig, outputs)
+    P.cost_panels(usable, "nrms", ["scene", "probe"], "nrms error (1)", outputs,
+                  title=lambda key, group: f"scene {key[0]}, {key[1]} (vs {reference_label(group)})")
 
 
 def main(smk):

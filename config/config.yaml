@@ -4,7 +4,8 @@
 # config/smoke.yaml overrides the sweep lists and end times for CI.
 #
 # Runs: A, B, D, E: bc x d0 = 4 each; C: bc x d0 x beta = 12  -> 28 simulations for A-E,
-# plus the hydrostatic verification scene (bc x d0 = 4) -> 32 in all.
+# plus the hydrostatic verification scene (bc x d0 = 4) -> 32 for the paper's study, plus the four
+# scenes with real experiments at their own resolutions (bc x d0 = 6 + 6 + 4 + 2) -> 50 in all.
 
 results_dir: results
 
@@ -16,7 +17,8 @@ sweep:
 
 linear_solver: jacobi_pcg      # the paper's Jacobi-preconditioned CG
 
-run_scenes: [A, B, C, D, E, hydrostatic]
+run_scenes: [A, B, C, D, E, hydrostatic,
+             dambreak_koshizuka, dambreak_lobovsky, dambreak_buchner, bouscasse_sway]
 
 output:
   sample_interval: 0.01        # probe sampling (s) = the collected datasets' common time base
@@ -99,8 +101,9 @@ scenes:
     axes: [bc, d0]
     role: verification
     reference: hydrostatic
-  # Validation dam breaks with real data (data/README.md gives the normalisations). Add a name to
-  # run_scenes to run it through the study; the experiment curves are overlaid and scored.
+  # Scenes with real experiments (data/README.md gives the normalisations), each at its own
+  # resolutions (sweep); the experiment curves are overlaid and scored (tables/errors.*), and each
+  # series' criteria are judged in tables/validation.* (workflow/scripts/validation_table.py).
   dambreak_lobovsky:
     file: config/scenes/dambreak_lobovsky.yaml
     axes: [bc, d0]

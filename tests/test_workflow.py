@@ -18,7 +18,8 @@ import study  # noqa: E402
 
 CONFIG = ROOT / "config" / "config.yaml"
 SMOKE = ROOT / "config" / "smoke.yaml"
-EXPECTED_FULL = {"A": 4, "B": 4, "C": 12, "D": 4, "E": 4, "hydrostatic": 4}
+EXPECTED_FULL = {"A": 4, "B": 4, "C": 12, "D": 4, "E": 4, "hydrostatic": 4,
+                 "dambreak_koshizuka": 6, "dambreak_lobovsky": 6, "dambreak_buchner": 4, "bouscasse_sway": 2}
 BODY_SCENES = {"C"}
 
 

@@ -8,6 +8,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
 import yaml  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -175,9 +176,11 @@ def cost_panels(rows, value, group_by, ylabel, outputs, title=None, tolerance=No
         walls = group["job_wall_time_s"].to_numpy(float)
         if (walls > 0).all() and walls.max() > 10 * walls.min():
             ax.set_xscale("log")
+            ax.xaxis.set_minor_formatter(NullFormatter())  # the minor labels of a short decade overlap
         errs = group[value].to_numpy(float)
         if (errs > 0).all() and errs.max() > 10 * errs.min():
             ax.set_yscale("log")
+            ax.yaxis.set_minor_formatter(NullFormatter())
     for ax in axes.ravel()[len(panels):]:
         ax.axis("off")
     if len(panels) == 0:

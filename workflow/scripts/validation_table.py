@@ -130,7 +130,7 @@ def main(smk):
            f"{n_met} of {n_judged} judged criteria within their tolerance."])
     P.cost_panels(table.assign(abs_error=table["error"].abs()) if len(table) else table, "abs_error",
                   ["scene", "probe", "criterion"], "|error| (1)", [smk.output.png, smk.output.pdf],
-                  tolerance="tolerance")
+                  title=lambda key, group: f"{key[0]} {key[1]}: {key[2]}", tolerance="tolerance")
     Path(smk.log[0]).write_text(f"{len(table)} criterion rows, {n_met} of {n_judged} within tolerance\n")
 
 

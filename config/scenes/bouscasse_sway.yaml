@@ -18,7 +18,9 @@
 #   set numerics.dt_max = 5e-4 (measured with amg_pcg: 70,774 steps, 6,131 s beside other jobs;
 #   bores 0.01-0.02 T earlier and crests 0.003-0.006 m higher than at 0.005, README) or
 #   numerics.free_surface_gradient = corrected.
-#   d0 = 0.01 gives only 3 layers (not meaningful beyond a smoke test).
+#   d0 = 0.01 gives only 3 layers (not meaningful beyond a smoke test), so the study runs 0.005 alone
+#   (rms error over the data window 16.4 % of the experiment's range with C1, 19.2 % with C2; 309 and
+#   233 s of job wall time, 2026-12-15).
 name: bouscasse_sway
 description: >
   Shallow-water sway sloshing after Bouscasse et al. (2013), series 5: 1 m tank (0.2 m high,

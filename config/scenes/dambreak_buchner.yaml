@@ -10,8 +10,9 @@
 #   Adami et al. place a 9 mm tall numerical sensor with its top at these heights instead; the
 #   experimental transducer size is not given); instant gate removal.
 # sample_interval = 1 ms to resolve the impact; end_time 1.9 s covers the data (t sqrt(g/H) <= 7.52).
-# Cost: d0 = 0.02: 1,800 water + 2,072 wall particles, ~1,900 steps, a few minutes;
-#   d0 = 0.01: 7,200 water + 4,080 wall, ~3,000-4,000 steps (CFL at u ~ 4.8 m/s), tens of minutes.
+# Cost (measured in the study, 2026-12-15, jacobi_pcg, to 1.9 s, C1 / C2 job wall time): d0 = 0.02:
+#   1,800 water + 2,072 wall particles, 1,931 / 2,063 steps, 33 / 21 s; d0 = 0.01: 7,200 water +
+#   4,080 wall, 4,068 / 4,554 steps (CFL at u ~ 4.8 m/s), 345 / 267 s.
 name: dambreak_buchner
 description: >
   Dam break after Buchner (2002) as in Marrone et al. (2011): column 1.2 m x 0.6 m in a 3.2196 m x

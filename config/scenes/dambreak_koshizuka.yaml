@@ -10,6 +10,8 @@
 #   the same from particle snapshots (solver.validation.surge_front).
 # Resolution: use d0 = L / n (n integer, e.g. 0.146 / 15 = 9.733 mm) so that the lattice column has
 #   exactly the experiment's width; at d0 = 0.01 the lattice rounds it to 0.15 m (+2.7 %).
+# In the study (config/config.yaml): d0 = 0.0146, 0.00973, 0.0073 (L/10, L/15, L/20), C1 and C2,
+#   2 s a run; worst error up to T = 2.5 with C1 +8.8 / +10.3 / +11.6 % (README).
 # Cost (measured, shared 2-core machine, after the numba cache is warm): d0 = L/15: 450 water + 832
 #   wall particles, 270 steps (dt_max = 1e-3 governs), ~1-3 s (20 s with a cold JIT cache);
 #   d0 = 0.01: 435 + 808; d0 = L/30 (4.87 mm): 1,800 water + ~1,600 wall, 93 s with snapshots every

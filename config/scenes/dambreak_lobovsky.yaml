@@ -14,9 +14,10 @@
 # sample_interval = 1 ms so the sharp impact (rise over ~0.01 t sqrt(g/H) = 2 ms) is resolved;
 #   it costs nothing extra while dt_max = 1e-3 s.
 # end_time 1.25 s covers the data (t sqrt(g/H) <= 7, t <= 1.224 s).
-# Cost: d0 = 0.02: 450 water + 982 wall particles, ~1,250 steps to 1.25 s, roughly 1-2 min;
-#   d0 = 0.01: 1,800 water + 1,832 wall, ~1,300-2,500 steps (CFL at u ~ 3.4 m/s), several minutes;
-#   d0 = 0.005: 7,200 water, ~5,000 steps, tens of minutes.
+# Cost (measured in the study, 2026-12-15, jacobi_pcg, to 1.25 s, C1 / C2 job wall time): d0 = 0.02:
+#   450 water + 982 wall particles, 1,250 steps, 6 / 6 s; d0 = 0.01: 1,800 water + 1,832 wall,
+#   2,098 / 1,883 steps (CFL at u ~ 3.4 m/s), 19 / 15 s; d0 = 0.005: 7,200 water + 3,600 wall,
+#   3,681 / 3,748 steps, 290 / 202 s.
 # Status (measured, d0 = 0.01, to t sqrt(g/H) = 4): completes; pressure-peak arrival (first rise through
 #   50 % of the first-impact peak) at t sqrt(g/H) = 2.76 / 2.72 / 2.93 at sensors 1 / 3 / 4 with C1
 #   (experiment 2.43 / 2.56 / 2.90: +13, +6, +1 %), 2.56 / 2.56 / 3.14 with the exact wall condition

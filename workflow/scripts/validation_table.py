@@ -79,21 +79,24 @@ def criterion_end(criterion, te):
     return float(te.max())
 
 
+def file_units(spec, t, value=0.0):
+    """``(t, value)`` from s and SI back to the experiment file's own units (read_experiment's inverse)."""
+    return ((np.asarray(t, float) - spec["time_shift"]) / spec["time_scale"],
+            (np.asarray(value, float) - spec["value_offset"]) / spec["value_scale"])
+
+
 def criterion_rows(scene, ds, config):
     rows = []
     t = ds["time"].values
     for probe, spec in study.experiment_specs(config, scene).items():
         if not spec.get("criteria"):
             continue
-        te, ve = study.read_experiment(spec)  # SI; back to the file's own units below
-        to_units = (lambda time: (time - spec["time_shift"]) / spec["time_scale"],
-                    lambda value: (value - spec["value_offset"]) / spec["value_scale"])
-        te, ve = to_units[0](te), to_units[1](ve)
+        te, ve = file_units(spec, *study.read_experiment(spec))
+        tu = file_units(spec, t)[0]
         series = P.probe_series(ds, probe)
         for point in P.sweep_points(ds):
-            s = to_units[1](series.sel(point).values.astype(float))
-            tu = to_units[0](t)
-            reached = to_units[0](float(ds["time_reached"].sel(point)))
+            s = file_units(spec, 0.0, series.sel(point).values.astype(float))[1]
+            reached = file_units(spec, float(ds["time_reached"].sel(point)))[0]
             params = {a: point[study.AXES[a]["dim"]] for a in study.AXES if study.AXES[a]["dim"] in point}
             for criterion in spec["criteria"]:
                 row = {"scene": scene, "probe": probe, "criterion": describe(criterion),

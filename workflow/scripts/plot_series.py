@@ -37,7 +37,7 @@ def time_history(spec, datasets, config):
             ax.plot(ds["time"], series.sel(point), lw=1.0, label=P.point_label(point, ds), **P.point_style(point, ds))
         P.overlay_experiment(ax, config, scene, probe)
         ax.set_ylabel(P.probe_label(probe, series), fontsize=8)
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside the data, never over it
     axes[-1, 0].set_xlabel(P.axis_label(ds["time"]))
     fig.suptitle(f"scene {scene}", fontsize=10)
     return fig
@@ -56,7 +56,7 @@ def comparison(spec, datasets, config):
                     label=f"scene {scene}: {P.point_label(point, ds)}")
         P.overlay_experiment(ax, config, spec["scenes"][0], probe)
         ax.set_ylabel(P.probe_label(probe, series), fontsize=8)
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside the data, never over it
     axes[-1, 0].set_xlabel("simulated time (s)")
     return fig
 
@@ -74,7 +74,7 @@ def density_ratio(spec, datasets, config):
             ax.plot(ds["time"], series.sel(point), lw=1.0, color=f"C{k}", label=P.point_label(point, ds))
         P.overlay_experiment(ax, config, scene, probe)
         ax.set_ylabel(P.probe_label(probe, series), fontsize=8)
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside the data, never over it
     axes[-1, 0].set_xlabel("simulated time (s)")
     return fig
 
@@ -125,7 +125,7 @@ def hydrostatic(spec, datasets, config):
             exact = depth
         ax.axhline(exact, color="k", lw=1.2, ls="-.", label="exact")
         ax.set_ylabel(P.probe_label(probe, series), fontsize=8)
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside the data, never over it
     axes[-1, 0].set_xlabel("simulated time (s)")
     fig.suptitle(f"scene {scene}: exact p = rho0 g (d - y), d = {depth} m", fontsize=10)
     return fig

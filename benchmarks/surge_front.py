@@ -1,7 +1,8 @@
 """Dam-break surge front against Koshizuka & Oka (1996) and Martin & Moyce (1952) (issues 2 and 3).
 
 Runs config/scenes/dambreak_koshizuka.yaml (column L = 0.146 m, aspect 2) once per (d0 as a fraction
-L/n, wall condition), snapshots every 5 ms to T = t sqrt(2g/L) = 2.9, and prints the front's error at
+L/n, wall condition), its front gauge sampled every 5 ms to T = t sqrt(2g/L) = 2.9 (the same front as
+particle snapshots at those times give, tests/test_validation_scenes.py), and prints the error at
 every experimental time point with T <= 2.5 (the issues' criterion: within 10 %, no time shift), for
 K&O's experiment and, the same run scaled by its column width, for Martin & Moyce's two series with the
 same column aspect (n^2 = 2).
@@ -13,7 +14,7 @@ import argparse
 import numpy as np
 
 from solver import load_scene, run
-from solver.validation import load_reference, surge_front
+from solver.validation import load_reference
 
 L, G, T_MAX = 0.146, 9.81, 2.5
 SERIES = {"K&O": ("koshizuka_oka_surge", L), "M&M 2.25 in": ("martin_moyce_a2.25in", 2.25 * 0.0254),
@@ -36,19 +37,18 @@ def main():
     parser.add_argument("--walls", nargs="+", default=["neumann"])
     parser.add_argument("--set", dest="overrides", action="append", default=[])
     args = parser.parse_args()
-    times = [round(0.005 * k, 3) for k in range(51)]  # 0 ... 0.25 s (T = 2.90)
     print("| d0 | wall | series | error at T (%) | worst | wall time |")
     print("|---|---|---|---|---|---|")
     for n in args.n:
         for wall in args.walls:
             scene = load_scene("config/scenes/dambreak_koshizuka.yaml", [
                 f"numerics.d0={L / n!r}", f"numerics.wall_pressure={wall}", "end_time=0.25",
-                f"output.snapshot_times={times}", *args.overrides])
+                "output.sample_interval=0.005", "output.snapshot_times=[]", *args.overrides])
             ds = run(scene)
             if ds.attrs["status"] != "completed":
                 print(f"| L/{n} | {wall} | - | {ds.attrs['status']}: {ds.attrs['status_reason']} | | |")
                 continue
-            t, z = surge_front(ds)
+            t, z = ds["time"].values, ds["surge_front"].sel(front_gauge="front").values
             for series, (name, width) in SERIES.items():
                 T, err = errors(t, z, name, width)
                 worst = err[np.argmax(np.abs(err))]

@@ -1,4 +1,5 @@
-"""Draw a scene's initial particles, probes, gauges and body, to check a scene before running it."""
+"""Draw a scene's initial particles, probes, gauges (wave and surge-front) and body, to check a scene
+before running it."""
 import matplotlib
 
 matplotlib.use("Agg")
@@ -25,6 +26,11 @@ def draw_scene(scene, path):
     for gauge in scene["probes"]["elevation"]:
         ax.axvline(gauge["x"], color="g", ls="--", lw=1)
         ax.annotate(gauge["name"], (gauge["x"], height), xytext=(3, -12), textcoords="offset points", color="g")
+    d0 = scene["numerics"]["d0"]
+    for front in scene["probes"]["front"]:  # the floor layer it searches for the water's front
+        ax.fill_between([0.0, length], 0.0, front["floor_layer_d0"] * d0, color="m", alpha=0.25, lw=0)
+        ax.annotate(f"{front['name']} (floor layer)", (length, front["floor_layer_d0"] * d0), xytext=(-5, 3),
+                    textcoords="offset points", color="m", ha="right")
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")

@@ -229,3 +229,13 @@ def test_csv_excitation_limits_the_time_step_by_its_acceleration(tmp_path):
     sine = Excitation({"type": "sine", "amplitude": 0.01, "omega": 7.4})
     assert csv.max_acceleration == pytest.approx(sine.max_acceleration, rel=1e-2)  # natural spline ends
     assert sine.max_acceleration == pytest.approx(0.01 * 7.4**2)
+
+
+@pytest.mark.parametrize("path", ALL_SCENES, ids=lambda p: p.stem)
+def test_show_draws_every_scene(tmp_path, path):
+    """``python -m solver show`` draws each scene's layout at its own d0."""
+    png = tmp_path / f"{path.stem}.png"
+    out = subprocess.run([sys.executable, "-m", "solver", "show", str(path), "-o", str(png)], cwd=ROOT,
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000

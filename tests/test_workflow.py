@@ -80,6 +80,15 @@ def test_validation_scenes_take_their_own_resolutions():
     assert study.experiment_specs(config, "dambreak_koshizuka")["front"]["value_scale"] == 0.146
 
 
+@pytest.mark.parametrize("option", sorted((ROOT / "config" / "options").glob("*.yaml")), ids=lambda p: p.stem)
+def test_option_configs_run_the_validation_scenes_once_each(option):
+    """config/options/*.yaml: one wall condition, each validation scene at its own d0s, own results folder."""
+    config = study.validate_config(study.load_config(CONFIG, ROOT / "config" / "validation.yaml", option))
+    table = study.main_runs(study.run_table(config))
+    assert len(table) == 9 and table["bc"].nunique() == 1
+    assert config["results_dir"] == f"results/options/{option.stem}"
+
+
 def test_dry_run_lists_exactly_the_applicable_runs():
     runs = simulate_runs(dry_run_jobs())
     assert len(runs) == len(set(runs))

@@ -27,6 +27,7 @@ import xarray as xr
 from solver.validation import arrival_time, curve_on, time_mean
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import metrics as M  # noqa: E402
 import plotting as P  # noqa: E402
 import study  # noqa: E402
 from tableio import write  # noqa: E402
@@ -97,7 +98,7 @@ def criterion_rows(scene, ds, config):
         for point in P.sweep_points(ds):
             s = file_units(spec, 0.0, series.sel(point).values.astype(float))[1]
             reached = file_units(spec, float(ds["time_reached"].sel(point)))[0]
-            params = {a: point[study.AXES[a]["dim"]] for a in study.AXES if study.AXES[a]["dim"] in point}
+            params = M.point_params(point)
             for criterion in spec["criteria"]:
                 row = {"scene": scene, "probe": probe, "criterion": describe(criterion),
                        "bc": params.get("bc", ""), "d0": params.get("d0", np.nan),

@@ -15,6 +15,9 @@ the two arrival times are comparable.
 from pathlib import Path
 
 import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 
 FLUID = 0
 REFERENCE_DIR = Path(__file__).resolve().parent.parent / "data" / "reference"
@@ -27,19 +30,25 @@ RHO_REF = 1000.0  # kg m-3
 def front_position(x, y, d0, floor_layer=2.0, max_gap=2.0, half_cell=True):
     """Surge front (m from the left wall) of one particle state; ``x``, ``y`` the fluid particles'.
 
-    Of the particles in the floor layer (``y < floor_layer * d0``), sorted by ``x``, the front is the
-    last one of the run that starts at the back wall and has no gap wider than ``max_gap * d0``
-    between neighbours in ``x``; particles beyond the first wider gap (isolated droplets or
-    fragments ahead of the bulk) are ignored. With ``half_cell`` the half spacing ``d0 / 2`` that a
-    particle's cell extends beyond its centre is added, so that the front reads the column width
-    ``W`` exactly at t = 0, as in the experiments' ``Z = z / L = 1``. NaN when the floor layer is dry.
-    The solver's front gauge (``probes.front``) samples this during a run.
+    The water is split into connected bodies: two fluid particles are linked when they are closer
+    than ``max_gap * d0``. The front is the largest ``x`` of a particle in the floor layer
+    (``y < floor_layer * d0``) that belongs to the same body as the floor-layer particle nearest the
+    back wall. Droplets and fragments ahead of the bulk are not part of that body and do not count;
+    a gap in the floor layer that the water above bridges (a tip particle bouncing off the floor, a
+    pocket under the tongue) does not cut the front short. With ``half_cell`` the half spacing
+    ``d0 / 2`` that a particle's cell extends beyond its centre is added, so that the front reads the
+    column width ``W`` exactly at t = 0, as in the experiments' ``Z = z / L = 1``. NaN when the floor
+    layer is dry. The solver's front gauge (``probes.front``) samples this during a run.
     """
-    xs = np.sort(x[y < floor_layer * d0])
-    if xs.size == 0:
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    floor = np.flatnonzero(y < floor_layer * d0)
+    if floor.size == 0:
         return np.nan
-    jumps = np.flatnonzero(np.diff(xs) > max_gap * d0)
-    front = xs[jumps[0]] if jumps.size else xs[-1]
+    pairs = cKDTree(np.column_stack([x, y])).query_pairs(max_gap * d0, output_type="ndarray")
+    links = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(x.size, x.size))
+    _, body = connected_components(links, directed=False)
+    bulk = body[floor[np.argmin(x[floor])]]
+    front = x[floor[body[floor] == bulk]].max()
     return float(front + (0.5 * d0 if half_cell else 0.0))
 
 

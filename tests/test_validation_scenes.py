@@ -115,19 +115,17 @@ def test_surge_front_koshizuka_oka_with_fitted_time_shift(ko_front):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured within 7 % of the MPS curve except at T = 2.04 and 2.45, where "
-                                       "a tip particle bouncing off the floor (wall collision model) opens a gap "
-                                       "and the front definition drops back (-17.5 %, -28 %)")
 def test_surge_front_matches_koshizuka_oka_mps(ko_front):
-    """Against the paper's own MPS result (a numerical peer, not an experiment), 10 %, no shift."""
+    """Against the paper's own MPS result (a numerical peer, not an experiment), 10 %, no shift.
+
+    Measured: within 7.0 % at every point. (Before the front was the connected body's, a tip particle
+    bouncing off the floor cut it short by 0.64 L at T = 2.45: -28 %.)"""
     Tr, _, err = _ko_errors(ko_front, "koshizuka_oka_surge_mps")
     table = ", ".join(f"T={t:.3f}: {100 * e:+.1f}%" for t, e in zip(Tr, err))
     assert np.all(np.abs(err) <= KO_TOL), f"surge front vs K&O MPS: {table}"
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="the front definition drops back by 0.5 L once at T = 2.43 when a tip "
-                                       "particle bounces off the floor")
 def test_surge_front_starts_at_column_and_advances(ko_front):
     T, Z = ko_front
     assert Z[0] == pytest.approx(1.0, abs=1e-9)  # z = W at t = 0 by the front definition
@@ -417,6 +415,20 @@ def test_surge_front_definition():
     assert z[0] == pytest.approx(0.095 + 1.5 * d0)
     _, z = surge_front(_fake_snapshots(x, y, d0), gap=20.0)
     assert z[0] == pytest.approx(0.2 + d0 / 2)  # a wide gap admits the droplet
+
+
+def test_surge_front_bridged_gap_does_not_cut_the_front():
+    """Two tongue particles lifted out of the floor layer (bounced off the floor) leave a 3 d0 gap in
+    the layer, but the water stays one body through them: the front is the far end of the tongue."""
+    d0 = 0.01
+    x = np.arange(20) * d0 + d0 / 2
+    y = np.full(20, d0 / 2)
+    y[8:10] = 2.2 * d0  # out of the two-d0 floor layer, 1.97 d0 from the floor particles beside them
+    _, z = surge_front(_fake_snapshots(x, y, d0))
+    assert z[0] == pytest.approx(x[-1] + d0 / 2)
+    y[8:10] = 6 * d0  # now detached as well: the tongue beyond them is a separate fragment
+    _, z = surge_front(_fake_snapshots(x, y, d0))
+    assert z[0] == pytest.approx(x[7] + d0 / 2)
 
 
 def test_arrival_time_definitions():

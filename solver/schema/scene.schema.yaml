@@ -189,7 +189,7 @@ properties:
       front:
         type: array
         default: []
-        description: "Surge-front gauges of a dam break, each {name, floor_layer_d0 (default 2), max_gap_d0 (default 2)}: the distance from the left wall (m) to the front of the water running along the floor. Of the fluid particles within floor_layer_d0 * d0 of the floor, sorted by x, the front is the last one of the run that starts at the left wall with no gap wider than max_gap_d0 * d0 (droplets ahead of it do not count), plus d0 / 2, so that it reads the column width at t = 0."
+        description: "Surge-front gauges of a dam break, each {name, floor_layer_d0 (default 2), max_gap_d0 (default 2)}: the distance from the left wall (m) to the front of the water running along the floor. The front is the furthest of the fluid particles within floor_layer_d0 * d0 of the floor that belongs to the same connected body of water (particles linked when closer than max_gap_d0 * d0) as the one nearest the left wall (droplets ahead of the bulk do not count; a floor-layer gap bridged by the water above does not cut it short), plus d0 / 2, so that it reads the column width at t = 0."
         items:
           type: object
           additionalProperties: false
@@ -197,7 +197,7 @@ properties:
           properties:
             name: {type: string}
             floor_layer_d0: {type: number, exclusiveMinimum: 0, default: 2.0, description: "Height of the floor layer searched, in units of d0."}
-            max_gap_d0: {type: number, exclusiveMinimum: 0, default: 2.0, description: "Widest gap along x (in d0) that still counts as the same run of water."}
+            max_gap_d0: {type: number, exclusiveMinimum: 0, default: 2.0, description: "Particles closer than this (in d0) belong to the same body of water."}
   output:
     type: object
     additionalProperties: false

@@ -16,7 +16,7 @@ from solver import load_scene, run
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scene", default="config/scenes/hydrostatic.yaml")
-    parser.add_argument("--alphas", type=float, nargs="+", default=[0.0, 1e-3, 1e-2, 0.05, 0.1, 0.5, 1.0])
+    parser.add_argument("--alphas", type=float, nargs="+", default=[0.0, 1e-3, 1e-2, 0.05, 0.1, 0.3, 0.5, 1.0])
     parser.add_argument("--walls", nargs="+", default=["neumann"])
     parser.add_argument("--set", dest="overrides", action="append", default=[])
     args = parser.parse_args()

@@ -178,10 +178,6 @@ properties:
     default: []
     items: {type: string}
     description: Scenes of which to animate the selected run's particle snapshots (GIF) as part of 'all'.
-  report_figures:
-    type: boolean
-    default: true
-    description: Mark figures and tables for snakemake --report.
   figures:
     type: array
     default: []

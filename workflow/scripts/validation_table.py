@@ -37,7 +37,7 @@ def describe(criterion):
     kind = criterion["kind"]
     if kind == "arrival":
         lo, hi = criterion["window"]
-        return f"arrival (50 % of the first peak, t in [{lo:g}, {hi:g}])"
+        return f"arrival (50 % of the largest value, t in [{lo:g}, {hi:g}])"
     if kind == "front":
         return f"front, worst error up to t = {criterion['until']:g}"
     if kind == "mean":

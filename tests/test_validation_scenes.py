@@ -87,7 +87,8 @@ def _ko_errors(front, name, shift=0.0):
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="measured: -5.8, +0.4, +5.0, +3.6, +7.0, +10.2 % at T = 0.38-2.32; the "
                                        "simulated front runs ahead of the experiment (as K&O's own MPS does); "
-                                       "+9.5 to +13.5 % at T = 2.32 over five other time-step sequences (README)")
+                                       "+10.2 to +12.8 % at T <= 2.32 over five time-step sequences (probe interval 4.5-5.5 ms, "
+                                       "docs/shortfalls.md)")
 def test_surge_front_koshizuka_oka_within_10_percent(ko_front):
     """Issue 2/3 criterion as stated: no time shift, every experimental point up to T = 2.5."""
     Tr, Zr, err = _ko_errors(ko_front, "koshizuka_oka_surge")
@@ -131,6 +132,18 @@ def test_surge_front_starts_at_column_and_advances(ko_front):
     assert Z[0] == pytest.approx(1.0, abs=1e-9)  # z = W at t = 0 by the front definition
     assert np.all(np.diff(Z) >= -0.02)  # never recedes by more than a fraction of d0 / L
     assert Z[-1] > 3.0  # and has really run out (the experiment: Z = 3.0 at T = 2.72)
+
+
+@pytest.mark.slow
+def test_surge_front_advances_with_c2():
+    """C2 at L/15 opens a gap in the floor layer under the water at T = 1.97-2.03; the front of the
+    connected body must not drop back there (the floor-run definition read 0.50 L instead of 2.4 L)."""
+    ds = run(load_scene(SCENES / "dambreak_koshizuka.yaml",
+                        [f"numerics.d0={KO_D0!r}", "numerics.wall_pressure=dirichlet", "end_time=0.25",
+                         "output.snapshot_times=[]"]))
+    assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
+    Z = ds["surge_front"].sel(front_gauge="front").values / KO_L
+    assert np.all(np.diff(Z) >= -0.02) and Z[-1] > 3.0, np.diff(Z).min()
 
 
 # ------------------------------------------------------------------ Lobovsky impact arrival

@@ -28,7 +28,6 @@ def test_curve_on_weighs_time_not_the_digitisers_points():
     t = np.arange(-0.2, 1.2 + 1e-9, 0.001)
     v = curve_on(t_curve, v_curve, t)
     assert np.isnan(v[t < 0]).all() and np.isnan(v[t > 1.0 + 1e-12]).all()
-    assert np.mean(v_curve) == pytest.approx(9 / 11)
     assert np.mean(v[np.isfinite(v)]) == pytest.approx(0.5, abs=0.002)
     assert curve_on([0.0, 1.0, 1.0, 2.0], [0.0, 1.0, 5.0, 5.0], [1.0])[0] == 1.0
 

@@ -53,14 +53,15 @@ def test_checkpoint_of_other_solver_code_is_not_used(tmp_path, uninterrupted, mo
     assert fresh.attrs["time_reached"] == uninterrupted.attrs["time_reached"]
 
 
+@pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs two numba threads")
 def test_same_result_with_one_and_two_threads(uninterrupted):
     before = numba.get_num_threads()
     try:
-        numba.set_num_threads(1 if before > 1 else min(2, numba.config.NUMBA_NUM_THREADS))
+        numba.set_num_threads(1 if before > 1 else 2)
         other = run(load_scene(SCENES / "C_floating_body.yaml", OVERRIDES))
     finally:
         numba.set_num_threads(before)
-    assert other.attrs["numba_threads"] != uninterrupted.attrs["numba_threads"] or numba.config.NUMBA_NUM_THREADS == 1
+    assert other.attrs["numba_threads"] != uninterrupted.attrs["numba_threads"]
     for name in COMPARED:
         xr.testing.assert_equal(other[name], uninterrupted[name])
 
@@ -91,8 +92,8 @@ def test_sigterm_mid_run_checkpoints_and_resumes(tmp_path, uninterrupted):
     with xr.open_dataset(output) as ds:
         assert ds.attrs["status"] == "completed"
         for name in COMPARED:
-            if name in ds:
-                np.testing.assert_array_equal(ds[name].values, uninterrupted[name].values, err_msg=name)
+            assert name in ds, name
+            np.testing.assert_array_equal(ds[name].values, uninterrupted[name].values, err_msg=name)
     assert not checkpoint.exists()
 
 

@@ -141,7 +141,7 @@ def test_energy_balance_of_a_still_tank_is_dissipative():
     ds = tripped(overrides=["excitation.type=none", "end_time=0.2"])
     assert ds.attrs["status"] == "completed"
     assert float(ds.tank_work.max()) == 0.0
-    assert float(ds.energy_gain[-1]) <= 0.0
+    assert float(ds.energy_gain.max()) <= 0.0, float(ds.energy_gain.max())
 
 
 def test_linear_solvers_give_the_same_run():

@@ -49,6 +49,7 @@ def test_hydrostatic_run_completes(hydrostatic):
 
 @pytest.mark.parametrize("probe", ["bottom_centre", "wall_mid_depth"])
 def test_hydrostatic_wall_pressure_within_3_percent(hydrostatic, probe):
+    """The time mean over the last 0.5 s (the issue's criterion), not every sample."""
     ds = hydrostatic.sel(pressure_probe=probe)
     exact = RHO0 * G * (DEPTH - float(ds.probe_y))
     mean = float(ds.pressure.sel(time=slice(1.5, None)).mean())
@@ -56,8 +57,8 @@ def test_hydrostatic_wall_pressure_within_3_percent(hydrostatic, probe):
 
 
 def test_hydrostatic_volume_within_half_percent(hydrostatic):
-    drift = float(hydrostatic.fluid_volume[-1] / hydrostatic.fluid_volume[0] - 1)
-    assert abs(drift) < 0.005, drift
+    drift = np.abs(hydrostatic.fluid_volume / hydrostatic.fluid_volume[0] - 1)
+    assert float(drift.max()) < 0.005, float(drift.max())  # at every step, not only the last
 
 
 def test_hydrostatic_particles_at_rest(hydrostatic, request):

@@ -220,9 +220,9 @@ def test_smoke_dag_end_to_end(tmp_path):
         for suffix in (".nc", ".log", ".benchmark.tsv"):
             assert (results / "runs" / f"{run}{suffix}").is_file(), (run, suffix)
 
-    claims = (results / "tables" / "claims.csv").read_text()
-    for verdict in re.findall(r",(reproduced|not reproduced|not measurable),", claims):
-        assert verdict in ("reproduced", "not reproduced", "not measurable")
+    claims = pd.read_csv(results / "tables" / "claims.csv")
+    assert list(claims["claim"]) == list(range(1, 8))
+    assert claims["verdict"].isin(["reproduced", "not reproduced", "not measurable"]).all(), claims["verdict"]
     runs_table = (results / "tables" / "runs.csv").read_text()
     assert runs_table.count("\n") == len(table) + 1
 

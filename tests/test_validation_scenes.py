@@ -208,16 +208,15 @@ SHIFTED_LATE = ("with shifting this run reaches the wall's foot late at d0 = 0.0
 @pytest.mark.parametrize("sensor", ["sensor1", "sensor3", "sensor4"])
 def test_lobovsky_peak_arrival_within_10_percent(lobovsky_run, sensor, request):
     variant, ds = lobovsky_run
-    if variant == "C1 shifted" and sensor in ("sensor1", "sensor3"):
-        request.applymarker(pytest.mark.xfail(strict=True, reason=SHIFTED_LATE))
-    if variant == "C1" and sensor == "sensor1":
-        request.applymarker(pytest.mark.xfail(strict=True, reason=LATE))
-    if variant == "C1 flat" and sensor == "sensor4":
-        request.applymarker(pytest.mark.xfail(strict=True, reason=FLAT_SPIKE))
-    _assert_lobovsky_arrival(ds, sensor)
+    known = {("C1 shifted", "sensor1"): SHIFTED_LATE, ("C1 shifted", "sensor3"): SHIFTED_LATE,
+             ("C1", "sensor1"): LATE, ("C1 flat", "sensor4"): FLAT_SPIKE}.get((variant, sensor))
+    _assert_lobovsky_arrival(ds, sensor, request, known)
 
 
-def _assert_lobovsky_arrival(ds, sensor):
+def _assert_lobovsky_arrival(ds, sensor, request=None, known_shortfall=None):
+    """The run covers the window and the sensor sees an impact (always required); then the arrival
+    within 10 %, a strict xfail where ``known_shortfall`` says why it misses, so that only that miss
+    is excused, not a run without an impact."""
     ref = load_reference(f"lobovsky_{sensor}")
     t_exp = arrival_time(ref.time_s, ref.value, LOB_THRESHOLD, LOB_WINDOW)
     t_sim = peak_arrival(ds, sensor, LOB_THRESHOLD, LOB_WINDOW)
@@ -228,6 +227,8 @@ def _assert_lobovsky_arrival(ds, sensor):
         f"run stopped at t sqrt(g/H) = {reached:.2f} < {LOB_WINDOW[1] / LOB_SCALE:.1f} "
         f"({ds.attrs['status_reason']}); {sensor} arrival cannot be judged")
     assert np.isfinite(t_sim), f"no pressure at {sensor}"
+    if known_shortfall:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=known_shortfall))
     assert abs(t_sim / t_exp - 1) <= LOB_TOL, (
         f"{sensor}: arrival t sqrt(g/H) sim {t_sim / LOB_SCALE:.3f}, exp {t_exp / LOB_SCALE:.3f}")
 
@@ -308,12 +309,12 @@ BU_LATE = ("with C1 the water reaches P1 late: t sqrt(g/H) = 2.877 against 2.599
 @pytest.mark.parametrize("sensor", ["P1", "P2"])
 def test_buchner_peak_arrival_within_10_percent(buchner_run, sensor, request):
     """Arrival = first rise through 50 % of the first-impact peak, as for Lobovsky's sensors."""
-    if sensor == "P1":
-        request.applymarker(pytest.mark.xfail(strict=True, reason=BU_LATE))
     ref = load_reference(f"buchner_{sensor}")
     t_exp = arrival_time(ref.time_s, ref.value, 0.5, BU_WINDOWS[sensor])
     t_sim = peak_arrival(buchner_run, sensor, 0.5, BU_WINDOWS[sensor])
-    assert np.isfinite(t_sim), f"no pressure at {sensor}"
+    assert np.isfinite(t_sim), f"no pressure at {sensor}"  # required: only the late arrival is excused
+    if sensor == "P1":
+        request.applymarker(pytest.mark.xfail(strict=True, reason=BU_LATE))
     assert abs(t_sim / t_exp - 1) <= 0.10, (
         f"{sensor}: arrival t sqrt(g/H) sim {t_sim / BU_SCALE:.3f}, exp {t_exp / BU_SCALE:.3f}")
 

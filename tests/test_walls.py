@@ -152,7 +152,8 @@ def test_collisions_leave_no_contact_approaching_in_a_corner(collision_normal):
         vn = (u[0] * nx + v[0] * ny)[touching]
         assert np.all(vn >= -1e-12 * speed[i]), (i, fx[i] / d0, fy[i] / d0, vn.min())
         stopped += u[0] == 0.0 and v[0] == 0.0
-    assert stopped < n // 10, stopped  # most keep a tangential or outward motion (measured: 9 of 400 stop with the pair line, 0 with the face normal)
+    # most keep a tangential or outward motion (measured: 9 of 400 stop with the pair line, 0 with the face normal)
+    assert stopped < n // 10, stopped
 
 
 @pytest.mark.parametrize("collision_normal", ["pair", "wall"])

@@ -25,6 +25,8 @@ VARIANTS = {
                               "numerics.alpha=0.03"],
     "exact_corrected_a0.02": ["numerics.wall_pressure=hydrostatic", "numerics.free_surface_gradient=corrected",
                               "numerics.alpha=0.02"],
+    "exact_corrected_depth_a0.03": ["numerics.wall_pressure=hydrostatic", "numerics.free_surface_gradient=corrected",
+                                    "numerics.free_surface_depth_d0=0.5", "numerics.alpha=0.03"],
     "exact_corrected_symmetric_a0.02": ["numerics.wall_pressure=hydrostatic", "numerics.free_surface_gradient=corrected",
                                         "numerics.pressure_gradient=symmetric", "numerics.alpha=0.02"],
 }

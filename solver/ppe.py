@@ -7,12 +7,14 @@ Stabilised ISPH (Asai et al. 2012, doi:10.1155/2012/139583; this paper's eq. 3):
         + \\alpha \\frac{\\rho_0 - \\langle \\rho^n \\rangle_i}{\\Delta t^2},
 
 with ``<lap p>_i = sum_j 2 V (p_i - p_j) lapf_ij``. Written as ``A p = b`` with ``A = -<lap>``:
-``A_ii = sum_j c_ij``, ``A_ij = -c_ij`` for unknown ``j``, ``c_ij = -2 V lapf_ij >= 0``; neighbours with
-Dirichlet ``p = 0`` add to the diagonal only. With equal volumes ``A`` is symmetric, and positive
-definite as soon as every connected block touches a Dirichlet particle.
+``A_ii = sum_j c_ij``, ``A_ij = -c_ij`` for unknown ``j``, ``c_ij = -2 V lapf_ij >= 0``; a Dirichlet
+neighbour ``j`` adds ``c_ij`` to the diagonal and ``c_ij p_j`` to the right-hand side (``p_j = 0`` in the
+paper; ``p_fixed``). With equal volumes ``A`` is symmetric, and positive definite as soon as every
+connected block touches a Dirichlet particle.
 
 Each particle has a role: ``EXCLUDED`` (not in the equation at all: walls that no fluid or body
-particle sees), ``DIRICHLET`` (p = 0: free surface, and for C2 the kernel-deficient wall layers) or
+particle sees), ``DIRICHLET`` (a fixed pressure, 0 unless ``numerics.free_surface_depth_d0`` says otherwise:
+free surface, and for C2 the kernel-deficient wall layers) or
 ``UNKNOWN``; and each unknown row a right-hand side type: ``SOURCE`` (the equation above),
 ``ZERO`` (C1 Neumann: same Laplacian, zero right-hand side, stated in the paper) or ``HYDROSTATIC``
 (``sum_j c_ij (p_i - p_j) = sum_j c_ij rho0 g_eff . (r_i - r_j)``: the exact wall condition
@@ -49,7 +51,7 @@ def _row_counts(ptr, idx, lapf, role, counts):
 
 @parallel_njit
 def _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, rho0, gx_eff, gy_eff,
-          relative_density, cols, vals, b):
+          relative_density, p_fixed, cols, vals, b):
     for i in numba.prange(role.size):
         if role[i] != UNKNOWN:
             continue
@@ -58,6 +60,7 @@ def _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, 
         pos = start + 1
         diag = 0.0
         hydro = 0.0
+        fixed = 0.0
         for k in range(ptr[i], ptr[i + 1]):
             j = idx[k]
             if j == i or role[j] == EXCLUDED or lapf[k] == 0.0:
@@ -70,23 +73,26 @@ def _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, 
                 cols[pos] = row_of[j]
                 vals[pos] = -c
                 pos += 1
+            else:
+                fixed += c * p_fixed[j]
             hydro += c * rho0 * (gx_eff * (x[i] - x[j]) + gy_eff * (y[i] - y[j]))
         cols[start] = r
         vals[start] = diag
         if rhs_type[i] == SOURCE:
-            b[r] = source[i]
+            b[r] = source[i] + fixed
         elif rhs_type[i] == ZERO:
-            b[r] = 0.0
+            b[r] = fixed
         else:
-            b[r] = hydro
+            b[r] = hydro + fixed
 
 
-def assemble(ptr, idx, lapf, role, rhs_type, source, volume, x, y, rho0, g_eff, relative_density=None):
+def assemble(ptr, idx, lapf, role, rhs_type, source, volume, x, y, rho0, g_eff, relative_density=None, p_fixed=None):
     """Assemble ``A p = b`` over the unknown particles.
 
     ``relative_density`` ``rho_i / rho0`` of every particle weights the pairs (see the module); None:
-    every particle as water, the paper's form. Returns ``(rowptr, cols, vals, b, unknowns)``: a CSR matrix (diagonal first in each row) and the
-    particle index of each row.
+    every particle as water, the paper's form. ``p_fixed``: the pressure of every Dirichlet particle
+    (None: 0, the paper's). Returns ``(rowptr, cols, vals, b, unknowns)``: a CSR matrix (diagonal first
+    in each row) and the particle index of each row.
     """
     unknowns = np.flatnonzero(role == UNKNOWN)
     row_of = np.full(role.size, -1, np.int64)
@@ -100,7 +106,8 @@ def assemble(ptr, idx, lapf, role, rhs_type, source, volume, x, y, rho0, g_eff, 
     b = np.empty(unknowns.size)
     _fill(ptr, idx, lapf, role, row_of, rowptr, volume, x, y, rhs_type, source, rho0,
           float(g_eff[0]), float(g_eff[1]),
-          np.empty(0) if relative_density is None else relative_density, cols, vals, b)
+          np.empty(0) if relative_density is None else relative_density,
+          np.zeros(role.size) if p_fixed is None else p_fixed, cols, vals, b)
     return rowptr, cols, vals, b, unknowns
 
 

@@ -216,8 +216,9 @@ class Simulation:
         div = self._divergence(ptr, idx, wij, gx, gy, self._ustar, self._vstar, ratio)
         compression = np.maximum(ratio, 1.0) if num["density_source"] == "compression" else ratio
         source = ppe.source_term(div, compression, self.rho0, dt, num["alpha"], self.divergence_weight)
+        p_fixed = self.dirichlet_pressure(surface, g_eff)
         rowptr, cols, vals, b, unknowns = ppe.assemble(ptr, idx, lapf, role, rhs_type, source, self.volume,
-                                                       pa.x, pa.y, self.rho0, g_eff, self.ppe_density)
+                                                       pa.x, pa.y, self.rho0, g_eff, self.ppe_density, p_fixed)
         clock = self._tick("assembly", clock)
 
         result = self.solver.solve(rowptr, cols, vals, b, pa.p[unknowns], **(
@@ -227,7 +228,7 @@ class Simulation:
             raise Diverged(f"pressure solve ({self.solver.name}) did not converge: relative residual "
                            f"{result.residual:.3g} after {result.iterations} iterations "
                            f"(tolerance {num['pcg_tolerance']})")
-        pa.p[:] = 0.0
+        pa.p[:] = p_fixed
         pa.p[unknowns] = result.x
 
         corrected = surface & self.fluid if num["free_surface_gradient"] == "corrected" else self._uncorrected
@@ -325,8 +326,8 @@ class Simulation:
     def pressure_roles(self, ptr, idx, surface):
         """Each particle's role in the PPE and its right-hand side type (:mod:`solver.ppe`).
 
-        Free-surface fluid and body particles are Dirichlet (p = 0). C1 and the hydrostatic condition:
-        every dummy a fluid or body particle sees is an unknown. C2: the free-surface test holds for
+        Free-surface fluid and body particles are Dirichlet (their pressure: :meth:`dirichlet_pressure`).
+        C1 and the hydrostatic condition: every dummy a fluid or body particle sees is an unknown. C2: the free-surface test holds for
         dummies too, so the kernel-deficient outer layers, which no water sees but the inner layers
         do, enter their equations as p = 0, and the other dummies take the fluid's right-hand side.
         Dummies left over (no water sees them, and for C2 not deficient) are out of the equation.
@@ -347,6 +348,20 @@ class Simulation:
             role[idle] = ppe.EXCLUDED
             rhs_type[self.wall] = self.wall_rhs
         return role, rhs_type
+
+    def dirichlet_pressure(self, surface, g_eff):
+        """The pressure of every Dirichlet particle: 0 (the paper), or on the free surface's fluid and body
+        particles ``rho0 |g_eff| delta d0`` with ``delta = numerics.free_surface_depth_d0``.
+
+        A surface particle sits inside the water: a row of particles d0 apart fills the water to d0 / 2
+        beyond its centres, so in still water the surface row's hydrostatic pressure is rho0 g d0 / 2, not
+        0 (delta = 0.5; beyond the paper). C2's wall layers and dry dummies stay at 0.
+        """
+        p_fixed = np.zeros(self.particles.n)
+        delta = self.scene["numerics"]["free_surface_depth_d0"]
+        if delta > 0:
+            p_fixed[surface & self.mobile] = self.rho0 * math.hypot(*g_eff) * delta * self.d0
+        return p_fixed
 
     def dry_walls(self, active, threshold):
         """Active dummies whose wall face has less than ``threshold`` of a kernel of water beside it.

@@ -85,14 +85,29 @@ def test_laplacian_of_quadratic_field(lattice):
     np.testing.assert_allclose(lap[lattice["interior"]], 6.0, rtol=1e-3)
 
 
-def _system(lattice, seed=0, depth=0.25, relative_density=None):
+def _system(lattice, seed=0, depth=0.25, relative_density=None, rhs_type=ppe.SOURCE, p_fixed=None):
     x, y = lattice["x"], lattice["y"]
     role = np.full(x.size, ppe.UNKNOWN, np.int8)
     role[y > depth] = ppe.DIRICHLET
-    rhs = np.full(x.size, ppe.SOURCE, np.int8)
+    rhs = np.full(x.size, rhs_type, np.int8)
     source = np.random.default_rng(seed).normal(size=x.size)
     return ppe.assemble(lattice["ptr"], lattice["idx"], lattice["lapf"], role, rhs, source, D0 * D0, x, y,
-                        1000.0, np.array([0.0, -9.81]), relative_density)
+                        1000.0, np.array([0.0, -9.81]), relative_density, p_fixed)
+
+
+def _spsolve(system):
+    rowptr, cols, vals, b, _ = system
+    return scipy.sparse.linalg.spsolve(scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(b.size, b.size)).tocsc(), b)
+
+
+def test_dirichlet_pressure_enters_the_right_hand_side(lattice):
+    """A fixed pressure c on the Dirichlet particles (numerics.free_surface_depth_d0): zero right-hand
+    sides give p = c everywhere (a constant is harmonic), and the PPE's solution shifts by exactly c."""
+    c = 49.05
+    fixed = np.where(lattice["y"] > 0.25, c, 0.0)
+    np.testing.assert_allclose(_spsolve(_system(lattice, rhs_type=ppe.ZERO, p_fixed=fixed)), c, rtol=1e-10)
+    shifted = _spsolve(_system(lattice, seed=5, p_fixed=fixed)) - _spsolve(_system(lattice, seed=5))
+    np.testing.assert_allclose(shifted, c, rtol=1e-8)
 
 
 @pytest.mark.parametrize("densities", ["water", "mixed"])

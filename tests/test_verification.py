@@ -16,13 +16,14 @@ RHO0, G, DEPTH = 1000.0, 9.81, 0.3
 LENGTH = 0.6  # the hydrostatic scene's tank (m)
 
 
-# The paper's scheme (C1, as the issue states the check), the quietest combination of options beyond the
-# paper at d0 = 0.01, and the one that meets every criterion at d0 = 0.005 (docs/shortfalls.md;
-# benchmarks/still_tank.py prints the full table).
+# The paper's scheme (C1, as the issue states the check) and two combinations of options beyond the paper
+# that meet every criterion, at d0 = 0.01 and at 0.005 (docs/shortfalls.md; benchmarks/still_tank.py
+# prints the full table).
 STILL_TANKS = {
     "paper_C1": ["numerics.wall_pressure=neumann"],
-    "exact_wall_corrected": ["numerics.wall_pressure=hydrostatic", "numerics.free_surface_gradient=corrected",
-                             "numerics.alpha=0.03"],
+    "exact_wall_corrected_surface_depth": [
+        "numerics.wall_pressure=hydrostatic", "numerics.free_surface_gradient=corrected",
+        "numerics.free_surface_depth_d0=0.5", "numerics.alpha=0.03"],
     "exact_wall_corrected_symmetric_fine": [
         "numerics.d0=0.005", "numerics.wall_pressure=hydrostatic", "numerics.free_surface_gradient=corrected",
         "numerics.pressure_gradient=symmetric", "numerics.alpha=0.02"],
@@ -30,9 +31,6 @@ STILL_TANKS = {
 AT_REST = {
     "paper_C1": "measured 0.11-0.14 sqrt(g d) at d0 = 0.01, carried by the free-surface rows (rms 0.094 m/s in the "
                 "top two rows, 0.018 m/s inside; docs/shortfalls.md)",
-    "exact_wall_corrected": "measured 0.013 sqrt(g d) at the end, 0.016 over the last 0.5 s: a slow instability "
-                            "of the surface rows (rms 0.0075 m/s in the top two rows, 0.0015 inside); at d0 = 0.005 "
-                            "9.7 %",
 }
 
 

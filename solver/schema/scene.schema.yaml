@@ -116,6 +116,7 @@ properties:
         description: "C1 neumann: dummy rows with zero source (the paper's proposal); C2 dirichlet: the free-surface test applied to dummies too, p = 0 where kernel-deficient; hydrostatic: dp/dn = rho0 (g - a_tank) . n (beyond the paper)."
       dry_wall_threshold: {type: number, minimum: 0, maximum: 0.5, default: 0.0, description: "C1 and hydrostatic walls: a dummy whose wall face has less than this fraction of a kernel of water or body beside it (0.5 on a wet face) stands behind air and gets p = 0; 0 keeps every dummy an unknown, as the paper states."}
       free_surface_threshold: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.97, description: "A particle is on the free surface (p = 0) when rho_i < threshold * rho0 (MPS uses 0.97)."}
+      free_surface_depth_d0: {type: number, minimum: 0, default: 0.0, description: "Depth below the free surface, in d0, at which a free-surface particle is taken to sit: its Dirichlet pressure is rho0 |g_eff| depth_d0 d0 (0, the paper's, gives p = 0; 0.5 puts the surface half a spacing above the particle row). Beyond the paper."}
       shifting_coefficient: {type: number, minimum: 0, default: 0.0, description: "A of Lind et al. (2012)'s particle shifting, dr = -A h |u| dt grad C, applied to fluid particles after each move (along the surface only on and next to the free surface; velocities corrected to first order); 0 (the paper's scheme) leaves the particles where the flow takes them. Beyond the paper (README)."}
       pressure_gradient:
         enum: [symmetric, plain]

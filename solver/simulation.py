@@ -120,6 +120,7 @@ class Simulation:
         self._vstar = np.zeros(pa.n)
         self._ax = np.zeros(pa.n)
         self._ay = np.zeros(pa.n)
+        self._p_fixed = np.zeros(pa.n)  # Dirichlet pressures; stay 0 unless numerics.free_surface_depth_d0 > 0
         self._uncorrected = np.zeros(pa.n, np.bool_)
         # dx, dy, du, dv of particle shifting; allocated only when it is on
         self._shift_buffers = tuple(np.empty(pa.n) for _ in range(4)) if num["shifting_coefficient"] > 0 else ()
@@ -327,9 +328,10 @@ class Simulation:
         """Each particle's role in the PPE and its right-hand side type (:mod:`solver.ppe`).
 
         Free-surface fluid and body particles are Dirichlet (their pressure: :meth:`dirichlet_pressure`).
-        C1 and the hydrostatic condition: every dummy a fluid or body particle sees is an unknown. C2: the free-surface test holds for
-        dummies too, so the kernel-deficient outer layers, which no water sees but the inner layers
-        do, enter their equations as p = 0, and the other dummies take the fluid's right-hand side.
+        C1 and the hydrostatic condition: every dummy a fluid or body particle sees is an unknown. C2:
+        the free-surface test holds for dummies too, so the kernel-deficient outer layers, which no water
+        sees but the inner layers do, enter their equations as p = 0, and the other dummies take the
+        fluid's right-hand side.
         Dummies left over (no water sees them, and for C2 not deficient) are out of the equation.
         """
         pa = self.particles
@@ -357,10 +359,10 @@ class Simulation:
         beyond its centres, so in still water the surface row's hydrostatic pressure is rho0 g d0 / 2, not
         0 (delta = 0.5; beyond the paper). C2's wall layers and dry dummies stay at 0.
         """
-        p_fixed = np.zeros(self.particles.n)
+        p_fixed = self._p_fixed
         delta = self.scene["numerics"]["free_surface_depth_d0"]
         if delta > 0:
-            p_fixed[surface & self.mobile] = self.rho0 * math.hypot(*g_eff) * delta * self.d0
+            p_fixed[:] = np.where(surface & self.mobile, self.rho0 * math.hypot(*g_eff) * delta * self.d0, 0.0)
         return p_fixed
 
     def dry_walls(self, active, threshold):

@@ -130,9 +130,9 @@ def test_ppe_pair_densities_of_water_change_nothing(lattice):
 
 @pytest.mark.parametrize("name", sorted(SOLVERS))
 def test_solvers_agree_with_spsolve(lattice, name):
-    rowptr, cols, vals, b, _ = _system(lattice, seed=3)
-    a = scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(b.size, b.size))
-    exact = scipy.sparse.linalg.spsolve(a.tocsc(), b)
+    system = _system(lattice, seed=3)
+    rowptr, cols, vals, b, _ = system
+    exact = _spsolve(system)
     result = make_solver(name, 1e-9, 5000).solve(rowptr, cols, vals, b, np.zeros_like(b))
     assert result.converged
     assert np.linalg.norm(result.x - exact) / np.linalg.norm(exact) < 1e-6

@@ -6,14 +6,15 @@ relative residual ``||b - A x||_2 <= tol ||b||_2``:
 - ``jacobi_pcg``: the paper's conjugate gradients with diagonal (Jacobi) preconditioning, in numba,
   warm-started from the previous pressure (Saad 2003, Iterative Methods, algorithm 9.1).
 - ``amg_pcg``: conjugate gradients preconditioned by one smoothed-aggregation AMG V-cycle (hierarchy
-  from pyamg, cycle and CG loop in numba), warm-started likewise.
+  from pyamg, with its spectral radius estimates and the coarse inverse in numba so that it is the
+  same bits on every CPU; cycle and CG loop in numba), warm-started likewise.
 - ``direct``: scipy's sparse LU (``splu``), for reference.
 """
+import contextlib
 from dataclasses import dataclass
 
 import numba
 import numpy as np
-import scipy.linalg
 import scipy.sparse
 import scipy.sparse.linalg
 
@@ -317,6 +318,122 @@ def _plain_csr(matrix):
     return unsigned(matrix.indptr), columns(matrix.indices), np.ascontiguousarray(matrix.data, dtype=np.float64)
 
 
+@njit
+def _power_iteration(ptr, cols, vals, x, tol, max_iter):
+    """Spectral radius of a CSR matrix ``M`` by power iteration, from ``x`` (overwritten).
+
+    ``rho_k = ||M x_k||`` with ``x_{k+1} = M x_k / rho_k``, ``||x_0|| = 1``, until ``rho_k`` changes by
+    at most ``tol`` relative (Saad 2011, Numerical Methods for Large Eigenvalue Problems, section 4.1).
+    It converges to the dominant eigenvalue's modulus when that eigenvalue is simple, as for ``D^-1 A``
+    with ``A`` symmetric positive (semi-)definite, and from below for a symmetric ``M``.
+    """
+    n = x.size
+    y = np.empty(n)
+    scale = np.sqrt(_dot(x, x))
+    for r in range(n):
+        x[r] /= scale
+    rho = 0.0
+    for _ in range(max_iter):
+        for r in range(n):
+            s = 0.0
+            for k in range(ptr[r], ptr[r + 1]):
+                s += vals[k] * x[cols[k]]
+            y[r] = s
+        new = np.sqrt(_dot(y, y))
+        if new == 0.0:
+            return 0.0
+        for r in range(n):
+            x[r] = y[r] / new
+        if abs(new - rho) <= tol * new:
+            return new
+        rho = new
+    return rho
+
+
+def spectral_radius(matrix, tol=1e-4, max_iter=1000, **pyamg_options):
+    """pyamg's ``approximate_spectral_radius`` without BLAS: :func:`_power_iteration` from a seeded start.
+
+    pyamg's own estimate (restarted Arnoldi) runs its dot products and its small eigenproblem through
+    OpenBLAS and LAPACK, whose kernels are chosen for the CPU, so its last bits, and with them the whole
+    hierarchy, differed between machines. Here every operation is sequential numba code, the same
+    bits everywhere. ``pyamg_options`` (its tolerance, restarts, ...) are accepted and ignored; a vector
+    is never returned.
+    """
+    if pyamg_options.get("return_vector"):
+        raise NotImplementedError("spectral_radius returns no eigenvector")
+    m = scipy.sparse.csr_array(matrix)
+    x = np.random.default_rng(0).random(m.shape[0])
+    return _power_iteration(unsigned(m.indptr), columns(m.indices), np.asarray(m.data, dtype=np.float64), x,
+                            tol, max_iter)
+
+
+@contextlib.contextmanager
+def _blas_free_pyamg():
+    """Within the block, pyamg's smoothed-aggregation setup estimates spectral radii by
+    :func:`spectral_radius` (the evolution strength's time step and the prolongation smoother's weight
+    are its only uses there), so the hierarchy is the same bits on every CPU."""
+    import pyamg.aggregation.smooth
+    import pyamg.strength
+
+    modules = (pyamg.strength, pyamg.aggregation.smooth)
+    saved = [module.approximate_spectral_radius for module in modules]
+    for module in modules:
+        module.approximate_spectral_radius = spectral_radius
+    try:
+        yield
+    finally:
+        for module, original in zip(modules, saved):
+            module.approximate_spectral_radius = original
+
+
+@njit
+def semidefinite_inverse(a):
+    """A symmetric generalized inverse of a symmetric positive semi-definite dense matrix, in numba.
+
+    ``A = L D L^T`` (unit lower ``L``, Golub & Van Loan 2013, Matrix Computations, section 4.1), a pivot
+    ``d_j <= n eps max_i a_ii`` read as zero (its column of ``L`` and its ``1 / d_j`` set to 0), then
+    ``G = L^-T D^+ L^-1``, computed for ``i <= j`` and mirrored, so that ``G`` is exactly symmetric. For a
+    non-singular ``A`` it is ``A^-1``; for a singular one ``A G A = A`` (not the Moore-Penrose inverse).
+    Unlike LAPACK's, its bits do not depend on the CPU.
+    """
+    n = a.shape[0]
+    lower = np.eye(n)
+    pivot = np.zeros(n)
+    largest = 0.0
+    for i in range(n):
+        largest = max(largest, a[i, i])
+    threshold = n * np.finfo(np.float64).eps * largest
+    for j in range(n):
+        s = a[j, j]
+        for k in range(j):
+            s -= lower[j, k] * lower[j, k] * pivot[k]
+        if s <= threshold:
+            continue  # a zero pivot: lower[:, j] stays e_j, pivot[j] = 0
+        pivot[j] = s
+        for i in range(j + 1, n):
+            t = a[i, j]
+            for k in range(j):
+                t -= lower[i, k] * lower[j, k] * pivot[k]
+            lower[i, j] = t / s
+    inv_lower = np.eye(n)  # L^-1 by forward substitution, column by column
+    for c in range(n):
+        for i in range(c + 1, n):
+            t = 0.0
+            for k in range(c, i):
+                t -= lower[i, k] * inv_lower[k, c]
+            inv_lower[i, c] = t
+    g = np.zeros((n, n))
+    for i in range(n):
+        for j in range(i, n):
+            t = 0.0
+            for k in range(j, n):
+                if pivot[k] > 0.0:
+                    t += inv_lower[k, i] * inv_lower[k, j] / pivot[k]
+            g[i, j] = t
+            g[j, i] = t
+    return g
+
+
 class AmgPCG:
     """CG preconditioned by a smoothed-aggregation AMG V-cycle, set up by pyamg, run in numba.
 
@@ -353,13 +470,9 @@ class AmgPCG:
     def _setup(self, rowptr, cols, vals, unknowns, n_total):
         import pyamg
 
-        state = np.random.get_state()  # pyamg draws the start vectors of its spectral radius estimates
-        np.random.seed(0)  # from numpy's global generator: seeded here, so that runs are reproducible
-        try:
+        with _blas_free_pyamg():
             ml = pyamg.smoothed_aggregation_solver(_csr(rowptr, cols, vals).copy(),  # a copy: pyamg writes to it
                                                    symmetry="symmetric", **self.setup_options)
-        finally:
-            np.random.set_state(state)
         if len(ml.levels) == 1:  # small enough for the coarse solve: P = I, the cycle ends in it
             matrices, prolongations = [ml.levels[0].A] * 2, [scipy.sparse.identity(unknowns.size, format="csr")]
         else:
@@ -379,7 +492,7 @@ class AmgPCG:
                                p=[_plain_csr(p) for p in prolongations[1:]],
                                r=[_plain_csr(p.T) for p in prolongations[1:]], n_coarse=prolongations[0].shape[1],
                                sizes=[a.shape[0] for a in matrices[1:]],
-                               coarse_inverse=scipy.linalg.pinvh(matrices[-1].toarray()))
+                               coarse_inverse=semidefinite_inverse(matrices[-1].toarray()))
         self._age, self._fresh_iterations = 0, None
 
     def cycle_arguments(self, rowptr, cols, vals, unknowns, n_total):

@@ -23,13 +23,13 @@ def pytest_configure(config):
 def dam_break_run(scene_file, d0, end_time, *overrides):
     """A completed run of a dam-break scene with the paper's jacobi_pcg.
 
-    Not amg_pcg: its runs are not the same bits on every CPU, and after an impact round-off decides
-    which realization a run is. On an AMD EPYC with AVX2 (2026-12-18) the one-block amg_pcg run of the
-    Lobovsky test at d0 = 0.005 (test_validation_scenes.py) put sensor 1 at 2.729 (+12.1 %) where the
-    machine of the earlier measurements had 2.565, while jacobi_pcg gave the same three arrivals to the
-    digit on both (2.572 / 2.652 / 2.890), at the same cost (149 s). The rest of amg_pcg is numba code
-    like jacobi_pcg's, so the difference most likely comes from its setup (pyamg, in numpy and scipy,
-    whose kernels may depend on the CPU)."""
+    The paper's solver, and the one these tests' recorded arrivals were measured with. (Until
+    2026-12-19 amg_pcg's runs were not the same bits on every CPU: on an AMD EPYC with AVX2 the one-block
+    amg_pcg run of the Lobovsky test at d0 = 0.005 put sensor 1 at 2.729 (+12.1 %) where the machine of
+    the earlier measurements had 2.565, while jacobi_pcg gave the same three arrivals to the digit on
+    both, 2.572 / 2.652 / 2.890, at the same cost, 149 s. The cause, shown on one machine by forcing
+    OpenBLAS's kernels: pyamg's spectral radius estimates ran in OpenBLAS; see test_operators.py's
+    test_amg_pcg_gives_the_same_bits_with_every_blas_kernel.)"""
     from solver import load_scene, run
 
     scene = load_scene(SCENES / scene_file,

@@ -4,6 +4,12 @@ On a complete lattice the kernel's discrete moments differ from the continuous o
 sum error of the quintic spline; at h / d0 = 1.2 it is 6.2e-4 for the first moment (gradient, divergence) and, with
 eta^2 = 1e-4 h^2, 7.0e-4 for the Laplacian (8.3e-3 with eta^2 = 1e-2 h^2). The tolerance is 1e-3.
 """
+import os
+import platform
+import subprocess
+import sys
+from pathlib import Path
+
 import numba
 import numpy as np
 import pytest
@@ -14,7 +20,7 @@ from solver import ppe
 from solver.geometry import lattice_kernel_sum
 from solver.jit import unsigned
 from solver.kernels import w
-from solver.linsolve import SOLVERS, AmgPCG, _vcycle, jacobi_pcg, make_solver
+from solver.linsolve import SOLVERS, AmgPCG, _vcycle, jacobi_pcg, make_solver, semidefinite_inverse, spectral_radius
 from solver.neighbours import find_neighbours
 from solver.operators import divergence, kernel_sum, pair_quantities, particle_shift, pressure_acceleration
 from solver.particles import FLUID
@@ -208,11 +214,76 @@ def test_amg_pcg_reports_non_convergence(lattice):
 
 
 def test_amg_pcg_is_reproducible(lattice):
-    """pyamg's setup draws random start vectors; two fresh solvers still give the same bits."""
+    """Two fresh solvers give the same bits (pyamg's setup once drew unseeded random start vectors)."""
     rowptr, cols, vals, b, _ = _system(lattice, seed=5)
     first, second = (make_solver("amg_pcg", 1e-9, 5000).solve(rowptr, cols, vals, b, np.zeros_like(b))
                      for _ in range(2))
     np.testing.assert_array_equal(first.x, second.x)
+
+
+def test_spectral_radius_of_the_scaled_pressure_matrix(lattice):
+    """The BLAS-free estimate pyamg's setup is given (``D^-1 A``, as its evolution strength and its
+    prolongation smoother take it) against ARPACK on the symmetric ``D^-1/2 A D^-1/2``."""
+    rowptr, cols, vals, b, _ = _system(lattice, seed=6)
+    a = scipy.sparse.csr_array((vals, cols, rowptr), shape=(b.size, b.size))
+    d = a.diagonal()
+    exact = scipy.sparse.linalg.eigsh(scipy.sparse.diags_array(d ** -0.5) @ a @ scipy.sparse.diags_array(d ** -0.5),
+                                      k=1, which="LA", return_eigenvectors=False)[0]
+    estimate = spectral_radius(scipy.sparse.diags_array(1.0 / d) @ a)
+    assert estimate == pytest.approx(exact, rel=5e-3)  # 0.23 % low at the default tolerance 1e-4
+    assert estimate <= exact * (1 + 1e-12)  # power iteration approaches a symmetric spectrum from below
+
+
+def test_semidefinite_inverse_is_the_inverse_and_exactly_symmetric():
+    rng = np.random.default_rng(7)
+    q = rng.normal(size=(40, 40))
+    spd = q @ q.T + 40 * np.eye(40)
+    g = semidefinite_inverse(spd)
+    np.testing.assert_array_equal(g, g.T)
+    np.testing.assert_allclose(g @ spd, np.eye(40), atol=1e-12)
+    # a singular one: the Laplacian of a path graph (the constants are its null space)
+    lap = 2 * np.eye(30) - np.eye(30, k=1) - np.eye(30, k=-1)
+    lap[0, 0] = lap[-1, -1] = 1.0
+    g = semidefinite_inverse(lap)
+    np.testing.assert_array_equal(g, g.T)
+    np.testing.assert_allclose(lap @ g @ lap, lap, atol=1e-10)
+    assert np.linalg.eigvalsh(g).min() > -1e-10
+
+
+_AMG_RUN = """
+import hashlib, sys
+from solver.config import load_scene
+from solver.simulation import Simulation
+sim = Simulation(load_scene(sys.argv[1], overrides=["numerics.d0=0.02", "numerics.linear_solver=amg_pcg"]))
+for _ in range(20):
+    sim.step(1.0)
+print(hashlib.sha1(sim.particles.p.tobytes() + sim.particles.x.tobytes()).hexdigest())
+"""
+
+
+def _cpu_flags():
+    try:
+        with open("/proc/cpuinfo") as f:
+            return next((line.split(":")[1].split() for line in f if line.startswith("flags")), [])
+    except OSError:
+        return []
+
+
+@pytest.mark.skipif(platform.machine() != "x86_64" or "avx" not in _cpu_flags(),
+                    reason="OpenBLAS's x86-64 kernels are chosen by OPENBLAS_CORETYPE")
+def test_amg_pcg_gives_the_same_bits_with_every_blas_kernel():
+    """OpenBLAS picks its kernels for the CPU; forcing two of them (SSE and AVX) stands in for two
+    machines. Before pyamg's spectral radius estimates and the coarse inverse were taken out of BLAS and
+    LAPACK (solver.linsolve.spectral_radius, semidefinite_inverse) these 20 steps gave different bits;
+    the step itself makes no BLAS call that feeds back into the flow."""
+    scene = Path(__file__).resolve().parents[1] / "config" / "scenes" / "dambreak_lobovsky.yaml"
+    digests = set()
+    for kernel in ("Nehalem", "Sandybridge"):
+        env = dict(os.environ, OPENBLAS_CORETYPE=kernel, NUMBA_NUM_THREADS="1")
+        out = subprocess.run([sys.executable, "-c", _AMG_RUN, str(scene)], env=env, capture_output=True, text=True,
+                             check=True)
+        digests.add(out.stdout.split()[-1])
+    assert len(digests) == 1
 
 
 def test_index_dtypes_do_not_change_a_bit(lattice):

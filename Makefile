@@ -19,7 +19,7 @@ study: setup
 	$(PYTHON) -m snakemake --profile profiles/default
 
 test: setup
-	$(PYTHON) -m pytest -n 2 --dist loadfile
+	$(PYTHON) -m pytest -n 2 --dist loadfile --no-loadscope-reorder
 
 bench: setup
 	$(PYTHON) benchmarks/bench_step.py

@@ -162,6 +162,7 @@ def test_bad_config_stops_before_any_job(tmp_path, bad, needle):
     assert not (tmp_path / "results").exists()
 
 
+@pytest.mark.slow
 def test_smoke_dag_end_to_end(tmp_path):
     results = tmp_path / "results"
     args = ["--configfile", str(CONFIG), str(SMOKE), "--config", f"results_dir={results}", "--cores", "2"]
@@ -334,6 +335,7 @@ def test_cost_model_does_not_extrapolate_from_one_resolution():
     assert throughput_model(one.iloc[:0], 7e4)[0](1000) == 7e4
 
 
+@pytest.mark.slow
 def test_your_own_tank_in_the_study(tmp_path):
     """The README's "Your own tank": the example scene (role own) added to run_scenes runs through the
     DAG, gets its time-history figure and error rows, and its braking surge piles water at the front.

@@ -66,8 +66,10 @@ SHIFTING = ["numerics.shifting_coefficient=2"]
 
 @pytest.fixture(scope="module")
 def buchner_shifted_run():
-    """The same run with Lind et al. (2012)'s particle shifting, A = 2 (beyond the paper)."""
-    return dam_break_run("dambreak_buchner.yaml", 0.01, BU_END * BU_SCALE, *SHIFTING)
+    """The same run with Lind et al. (2012)'s particle shifting, A = 2 (beyond the paper), to
+    t sqrt(g/H) = 4.1, just past the window it is tested on: the steps go from output time to output
+    time, so it is the first part of the run to 6 to the bit, at two thirds of the cost."""
+    return dam_break_run("dambreak_buchner.yaml", 0.01, 4.1 * BU_SCALE, *SHIFTING)
 
 
 # Measured at d0 = 0.01 with shifting (jacobi_pcg, 263 s): this run's P1 arrives at 2.829 (+8.8 %) and P2 at

@@ -231,7 +231,7 @@ def test_spectral_radius_of_the_scaled_pressure_matrix(lattice):
                                       k=1, which="LA", return_eigenvectors=False)[0]
     estimate = spectral_radius(scipy.sparse.diags_array(1.0 / d) @ a)
     assert estimate == pytest.approx(exact, rel=5e-3)  # 0.23 % low at the default tolerance 1e-4
-    assert estimate <= exact * (1 + 1e-12)  # power iteration approaches a symmetric spectrum from below
+    assert estimate <= exact * (1 + 1e-12)  # from below, as for a symmetric matrix (D is nearly uniform here)
 
 
 def test_semidefinite_inverse_is_the_inverse_and_exactly_symmetric():

@@ -20,7 +20,6 @@ def pytest_configure(config):
         numba.set_num_threads(1)
 
 
-
 def pytest_collection_modifyitems(items):
     """The files with slow tests first, the quick files last (a stable sort: each file's order stays).
     ``make test``'s pytest-xdist (``--dist loadfile --no-loadscope-reorder``) hands out whole files in
@@ -28,6 +27,7 @@ def pytest_collection_modifyitems(items):
     the files with the most tests first, left the long runs of few tests to the end."""
     slow_files = {item.path for item in items if item.get_closest_marker("slow")}
     items.sort(key=lambda item: item.path not in slow_files)
+
 
 def dam_break_run(scene_file, d0, end_time, *overrides):
     """A completed run of a dam-break scene with the paper's jacobi_pcg.

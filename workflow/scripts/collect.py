@@ -12,7 +12,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import xarray as xr
 import yaml
 
@@ -29,13 +28,6 @@ STEP = ["dt", "pcg_iterations", "pcg_residual", "n_free_surface", "density_error
 def time_base(end_time, interval):
     base = np.arange(0.0, end_time + 0.5 * interval, interval)
     return base[base <= end_time * (1 + 1e-12)]
-
-
-def read_benchmark(path):
-    frame = pd.read_csv(path, sep="\t")
-    row = frame.iloc[-1]
-    return {"benchmark_wall_time": float(row["s"]), "max_rss": float(row["max_rss"]),
-            "cpu_time": float(row["cpu_time"]), "mean_load": float(row["mean_load"])}
 
 
 def reduce_run(path, bench, params, base):
@@ -70,8 +62,8 @@ def reduce_run(path, bench, params, base):
         "n_fluid": (attrs["n_fluid"], {"units": "1", "long_name": "fluid particles"}),
         "wall_time": (attrs["wall_time_s"], {"units": "s", "long_name": "solver wall time (time loop)"}),
     }
-    job = read_benchmark(bench)
-    job["benchmark_wall_time"] = study.job_wall_time(bench, attrs["wall_time_s"])
+    job = study.read_benchmark(bench)
+    job["benchmark_wall_time"] = study.job_wall_time(job, attrs["wall_time_s"])
     for key, value in job.items():
         units, long_name = {"benchmark_wall_time": ("s", "job wall time (benchmark file; the solver's cumulative "
                                                          "wall time if larger, as for a resumed run)"),

@@ -79,7 +79,7 @@ def measured_seconds(stem):
     if nc.is_file():
         with xr.open_dataset(nc) as ds:
             solver_wall = float(ds.attrs["wall_time_s"])
-    return study.job_wall_time(bench, solver_wall)
+    return study.job_wall_time(study.read_benchmark(bench), solver_wall)
 
 
 def predict(study_config, meas, default_rate):

@@ -21,7 +21,7 @@ def main(smk):
         scene = study.resolve_scene(config, spec["scene"], {}, variant)
         with xr.open_dataset(nc) as ds:
             row = S.run_metrics(ds.load(), scene, stab["warning"])
-            job = study.job_wall_time(bench, ds.attrs["wall_time_s"])
+            job = study.job_wall_time(study.read_benchmark(bench), ds.attrs["wall_time_s"])
         overrides = ", ".join(f"{k}={v}" for k, v in (spec.get("set") or {}).items())
         shared = smk.params.shared.get(variant)
         rows.append({"variant": variant, "scene": spec["scene"], **row, "job_wall_time_s": job,

@@ -355,11 +355,19 @@ def read_experiment(spec):
 # ---- cost model --------------------------------------------------------------------------------
 
 
-def job_wall_time(benchmark_tsv, solver_wall_time_s):
-    """A run's job wall time (s): the last row of its Snakemake benchmark file, or the solver's
-    cumulative wall time (the run file's ``wall_time_s``) if larger, as for a run resumed from a
-    checkpoint, whose benchmark saw only its last start."""
-    return max(float(pd.read_csv(benchmark_tsv, sep="\t")["s"].iloc[-1]), float(solver_wall_time_s))
+def read_benchmark(path):
+    """The last row of a Snakemake benchmark file (a resumed run's last start): wall time (s), peak
+    memory (MB), CPU time (s) and mean load (%)."""
+    row = pd.read_csv(path, sep="\t").iloc[-1]
+    return {"benchmark_wall_time": float(row["s"]), "max_rss": float(row["max_rss"]),
+            "cpu_time": float(row["cpu_time"]), "mean_load": float(row["mean_load"])}
+
+
+def job_wall_time(benchmark, solver_wall_time_s):
+    """A run's job wall time (s): its :func:`read_benchmark` wall time, or the solver's cumulative wall
+    time (the run file's ``wall_time_s``) if larger, as for a run resumed from a checkpoint, whose
+    benchmark saw only its last start."""
+    return max(benchmark["benchmark_wall_time"], float(solver_wall_time_s))
 
 
 def particle_count(scene):

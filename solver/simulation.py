@@ -101,6 +101,7 @@ class Simulation:
         margin = (dummy_layers(scene) + 1) * self.d0 + self.radius
         self.box = np.array([-margin, length + margin, -margin, height + margin])
         self.inner = (length, height)
+        self._wall_sigma = self._dummies_kernel_sum()
         self.probes = Probes(scene, self.h)
         self.wall_rhs = {"neumann": ppe.ZERO, "dirichlet": ppe.SOURCE, "hydrostatic": ppe.HYDROSTATIC}[
             num["wall_pressure"]]
@@ -205,7 +206,7 @@ class Simulation:
         wij, gx, gy, lapf = pair_quantities(ptr, idx, pa.x, pa.y, self.h, self.eta2, pa.kind, pa.side, *self.cut)
         clock = self._tick("neighbours", clock)
 
-        ratio = kernel_sum(ptr, wij) / self.sigma0
+        ratio = self.number_density(ptr, wij) / self.sigma0
         self.density_ratio = ratio
         dt = self.time_step(t_target)
         g_eff = self.body_force(self.t + 0.5 * dt)
@@ -311,10 +312,32 @@ class Simulation:
 
     def neighbours(self):
         """The neighbour lists ``(ptr, idx)`` of the current positions, ``ptr`` as the pair kernels
-        take it (:func:`solver.jit.unsigned`)."""
+        take it (:func:`solver.jit.unsigned`); a dummy that no water or body particle sees has an empty
+        list (:func:`solver.neighbours.find_neighbours`)."""
         pa = self.particles
-        ptr, idx = find_neighbours(pa.x, pa.y, self.radius, self.box)
+        ptr, idx = find_neighbours(pa.x, pa.y, self.radius, self.box, self.wall)
         return unsigned(ptr), idx
+
+    def number_density(self, ptr, wij):
+        """``sigma_i = sum_j W_ij`` of every particle; a dummy with an empty list (it sees only dummies)
+        gets its sum over the dummies, which do not move, so it is computed once, in the same order."""
+        sigma = kernel_sum(ptr, wij)
+        unlisted = ptr[1:] == ptr[:-1]
+        sigma[unlisted] = self._wall_sigma[unlisted]
+        return sigma
+
+    def _dummies_kernel_sum(self):
+        """``sum_j W_ij`` over the dummies ``j`` of each dummy ``i`` (0 for the other particles)."""
+        pa = self.particles
+        wall = np.flatnonzero(self.wall)
+        sigma = np.zeros(pa.n)
+        if wall.size:
+            x, y = pa.x[wall], pa.y[wall]
+            ptr, idx = find_neighbours(x, y, self.radius, self.box)
+            wij = pair_quantities(unsigned(ptr), idx, x, y, self.h, self.eta2, pa.kind[wall], pa.side[wall],
+                                  *self.cut)[0]
+            sigma[wall] = kernel_sum(unsigned(ptr), wij)
+        return sigma
 
     def summation_density(self):
         """``rho0 sigma_i / sigma_0`` at the particles' current positions (kg m-3). A step's own density
@@ -322,7 +345,7 @@ class Simulation:
         pa = self.particles
         ptr, idx = self.neighbours()
         wij = pair_quantities(ptr, idx, pa.x, pa.y, self.h, self.eta2, pa.kind, pa.side, *self.cut)[0]
-        return self.rho0 * kernel_sum(ptr, wij) / self.sigma0
+        return self.rho0 * self.number_density(ptr, wij) / self.sigma0
 
     def pressure_roles(self, ptr, idx, surface):
         """Each particle's role in the PPE and its right-hand side type (:mod:`solver.ppe`).

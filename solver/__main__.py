@@ -1,4 +1,5 @@
-"""Command line: ``python -m solver {run,validate,show} SCENE.yaml [--set KEY=VALUE ...]``."""
+"""Command line: ``python -m solver {run,validate,show} SCENE.yaml [--set KEY=VALUE ...]``, and
+``python -m solver reference`` (every scene key with its default, as Markdown)."""
 import argparse
 import sys
 from pathlib import Path

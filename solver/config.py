@@ -56,7 +56,11 @@ def apply_override(scene, assignment):
         node = node[key]
         if not isinstance(node, dict):
             raise SceneError(f"override {path!r}: {'.'.join(keys[:depth + 1])} is not a section")
-    value = yaml.safe_load(text)
+    try:
+        value = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        problem = getattr(err, "problem", None) or str(err).splitlines()[0]
+        raise SceneError(f"override {path.strip()} = {text!r}: the value is not valid YAML ({problem})") from None
     if isinstance(value, str):  # YAML 1.1 reads 1e-6 (no dot) as a string
         try:
             value = float(value)

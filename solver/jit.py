@@ -10,6 +10,12 @@ from threadpoolctl import threadpool_info, threadpool_limits
 
 JIT_OPTIONS = {"cache": True, "fastmath": False, "nogil": True}
 
+# A cached function that calls a parallel one does not start numba's threading layer when it is
+# loaded from the cache (numba issue #8578): called before any parallel function has run in the
+# process, it segfaults (jacobi_pcg called first, tests/test_jit.py). Starting the layer on import
+# makes every order safe.
+numba.get_num_threads()
+
 
 def njit(*args, **kwargs):
     """``numba.njit`` with the project's options (keyword arguments override them)."""

@@ -542,7 +542,10 @@ class Direct:
 
     def solve(self, rowptr, cols, vals, b, x0):
         matrix = _csr(rowptr, cols, vals).tocsc()
-        x = scipy.sparse.linalg.splu(matrix).solve(b)
+        try:
+            x = scipy.sparse.linalg.splu(matrix).solve(b)
+        except RuntimeError:  # "Factor is exactly singular": no solution, as a failed solve
+            return SolveResult(x0.copy(), 1, float("inf"), False)
         res = _relative_residual(_csr(rowptr, cols, vals), x, b)
         return SolveResult(x, 1, res, bool(np.isfinite(res) and res <= max(self.tol, 1e-8)))
 

@@ -33,6 +33,10 @@ def output_times(scene):
 
 
 SAME_TIME = 1e-9  # s: output times closer than this are one time
+#: the body's output variables ``body_<key>``: units and long name
+BODY_VARIABLES = {"x": ("m", "body centre x"), "y": ("m", "body centre y"), "angle": ("rad", "body angle"),
+                  "u": ("m s-1", "body velocity x"), "v": ("m s-1", "body velocity y"),
+                  "omega": ("rad s-1", "body angular velocity")}
 LOG_REFRESH_S = 30.0  # s of wall time between progress-bar redraws when stderr is not a terminal
 
 
@@ -102,10 +106,7 @@ class Recorder:
         for k, (units, long_name) in STEP_DIAGNOSTICS.items():
             ds[k] = ("step", np.array(self.steps[k]), {"units": units, "long_name": long_name})
         if sim.body is not None:
-            names = {"x": ("m", "body centre x"), "y": ("m", "body centre y"), "angle": ("rad", "body angle"),
-                     "u": ("m s-1", "body velocity x"), "v": ("m s-1", "body velocity y"),
-                     "omega": ("rad s-1", "body angular velocity")}
-            for k, (units, long_name) in names.items():
+            for k, (units, long_name) in BODY_VARIABLES.items():
                 ds[f"body_{k}"] = ("time", np.array([b[k] for b in self.body]), {"units": units, "long_name": long_name})
         if self.snapshots:
             ds = ds.assign_coords(snapshot_time=("snapshot", np.array([s[0] for s in self.snapshots]),
@@ -163,7 +164,7 @@ def _run(scene, output, progress, max_steps, checkpoint, checkpoint_every):
                 if _at(snaps, 0.0):
                     rec.snapshot()
             for target in targets[targets > sim.t + 1e-12]:
-                out_of_steps = False
+                out_of_steps = max_steps is not None and sim.n_steps >= max_steps  # also on resuming there
                 while sim.t < target - 1e-12 and not out_of_steps:
                     diag = sim.step(target)
                     if sim.n_steps % every == 0:

@@ -58,7 +58,7 @@ STEP_DIAGNOSTICS = {
 
 
 class Simulation:
-    """A scene's particles and state; :meth:`step` advances it, :meth:`run` to the end time."""
+    """A scene's particles and state; :meth:`step` advances it (:func:`solver.run` runs it to the end time)."""
 
     def __init__(self, scene):
         self.scene = scene

@@ -57,6 +57,10 @@ def test_unknown_key_from_override():
     refused(base(), "numerics", "alfa", overrides=["numerics.alfa=0.1"])
 
 
+def test_override_that_is_not_yaml():
+    refused(base(), "numerics.d0", "[0.01", overrides=["numerics.d0=[0.01"])
+
+
 def test_wrong_type():
     raw = base()
     raw["numerics"] = {"d0": "fine"}

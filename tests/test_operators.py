@@ -150,6 +150,14 @@ def test_pcg_reports_non_convergence(lattice):
     assert not result.converged and result.iterations == 1 and result.residual > 1e-9
 
 
+def test_direct_reports_a_singular_matrix_as_not_converged():
+    """splu raises on an exactly singular matrix; the solver returns a failed solve, which the run
+    records as diverged, instead of letting the exception end it."""
+    a = scipy.sparse.csr_matrix(np.array([[1.0, 1.0], [1.0, 1.0]]))
+    result = make_solver("direct", 1e-9, 1).solve(a.indptr, a.indices, a.data, np.ones(2), np.zeros(2))
+    assert not result.converged and not np.isfinite(result.residual)
+
+
 @pytest.mark.parametrize("blocks", [1, 3])  # plain Gauss-Seidel; hybrid, Jacobi between three blocks
 @pytest.mark.parametrize("depth", [0.25, 0.04])  # a hierarchy of several levels; one small enough for one
 def test_amg_vcycle_is_symmetric_positive_definite(lattice, depth, blocks):

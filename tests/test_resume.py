@@ -147,6 +147,9 @@ def test_stop_on_an_output_time_resumes_without_losing_it(tmp_path):
     checkpoint = tmp_path / "edge.checkpoint"
     first = run(scene, checkpoint=checkpoint, max_steps=20)
     assert first.attrs["status"] == "stopped" and abs(first.attrs["time_reached"] - 0.02) < 1e-12
+    again = run(scene, checkpoint=checkpoint, max_steps=20)  # max_steps counts all steps: none more
+    assert again.attrs["status"] == "stopped" and again.attrs["n_steps"] == 20
+    xr.testing.assert_equal(again["time"], first["time"])
     resumed = run(scene, checkpoint=checkpoint)
     for name in ["time", "snapshot_time", "pressure", "elevation", "particle_x"]:
         xr.testing.assert_equal(resumed[name], full[name])

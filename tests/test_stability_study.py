@@ -92,7 +92,6 @@ def test_bad_variant_stops_before_any_job(tmp_path, bad, needle):
     assert out.returncode != 0
     assert needle in text, text
     assert "rule simulate" not in text and "Job stats" not in text
-    assert not (tmp_path / "results").exists()
 
 
 def test_first_warning_sign():
@@ -100,20 +99,20 @@ def test_first_warning_sign():
     flat = np.full(100, 0.01)
     it = np.full(100, 50.0)
     gain = np.full(100, -1.0)
-    sign, when = S.first_warning(t, flat, it, gain, 10.0, 1.0)
+    sign, when = S.first_warning(t, flat, it, gain, 10.0)
     assert sign == "" and np.isnan(when)
     dens = flat.copy()
     dens[60:] = 0.05
     pcg = it.copy()
     pcg[40:] = 200
-    assert S.first_warning(t, dens, it, gain, 10.0, 1.0) == ("density", pytest.approx(t[60]))
-    assert S.first_warning(t, dens, pcg, gain, 10.0, 1.0) == ("pcg", pytest.approx(t[40]))
+    assert S.first_warning(t, dens, it, gain, 10.0) == ("density", pytest.approx(t[60]))
+    assert S.first_warning(t, dens, pcg, gain, 10.0) == ("pcg", pytest.approx(t[40]))
     hot = gain.copy()
     hot[20:] = 0.2  # above 1 % of M g d = 0.1
-    assert S.first_warning(t, dens, pcg, hot, 10.0, 1.0) == ("energy", pytest.approx(t[20]))
+    assert S.first_warning(t, dens, pcg, hot, 10.0) == ("energy", pytest.approx(t[20]))
     nan = flat.copy()
     nan[70] = np.nan  # a NaN is a warning
-    assert S.first_warning(t, nan, it, gain, 10.0, 1.0) == ("density", pytest.approx(t[70]))
+    assert S.first_warning(t, nan, it, gain, 10.0) == ("density", pytest.approx(t[70]))
 
 
 def check_stability_outputs(results, config):

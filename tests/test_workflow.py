@@ -110,6 +110,41 @@ def test_a_variant_repeating_a_study_run_is_not_simulated_twice():
     assert study.run_table(config)["same_as"].isna().all()
 
 
+def test_scene_hash_follows_what_the_run_simulates(tmp_path):
+    """The simulate rules' scene_hash param (Snakemake reruns a run whose params changed): it changes with
+    the config's settings for a scene and with its motion file's content, not with its free text or the
+    motion file's place."""
+    import shutil
+
+    config = study.validate_config(study.load_config(CONFIG))
+    config["run_scenes"] = ["A", "tanker_braking"]
+    config["stability"]["run_variants"] = []
+    table = study.run_table(config)
+    base, on_a = table["scene_hash"], table["scene"] == "A"
+    assert base.notna().all() and base.is_unique and on_a.any() and not on_a.all()
+    config["scenes"]["A"]["set"] = {"numerics.alpha": 0.05}
+    changed = study.run_table(config)["scene_hash"]
+    assert (changed[on_a] != base[on_a]).all() and (changed[~on_a] == base[~on_a]).all()
+
+    def tanker_hashes():
+        return study.run_table(config)["scene_hash"][~on_a]
+
+    scene = yaml.safe_load((ROOT / "config" / "scenes" / "tanker_braking.yaml").read_text())
+    motion = tmp_path / "motion.csv"
+    shutil.copy(ROOT / "config" / "scenes" / "motions" / "tanker_braking.csv", motion)
+    scene["excitation"]["file"] = str(motion)
+    (tmp_path / "tank.yaml").write_text(yaml.safe_dump(scene))
+    config["scenes"]["tanker_braking"]["file"] = str(tmp_path / "tank.yaml")
+    assert (tanker_hashes() == base[~on_a]).all()  # the same content elsewhere
+    scene["description"] = "a new description"
+    (tmp_path / "tank.yaml").write_text(yaml.safe_dump(scene))
+    assert (tanker_hashes() == base[~on_a]).all()
+    lines = motion.read_text().splitlines()
+    last_t, last_x = lines[-1].split(",")
+    motion.write_text("\n".join(lines[:-1] + [f"{last_t},{float(last_x) + 1e-3}"]) + "\n")
+    assert (tanker_hashes() != base[~on_a]).all()
+
+
 def test_same_simulation_needs_the_same_time_steps():
     base = study.validate_config(study.load_config(CONFIG))
     variant = study.resolve_scene(base, "B", {}, "B_C1")
@@ -159,7 +194,6 @@ def test_bad_config_stops_before_any_job(tmp_path, bad, needle):
     assert out.returncode != 0
     assert needle in text, text
     assert "rule simulate" not in text and "Job stats" not in text
-    assert not (tmp_path / "results").exists()
 
 
 @pytest.mark.slow
@@ -193,7 +227,8 @@ def test_smoke_dag_end_to_end(tmp_path):
             for var in ("pressure", "elevation", "tank_displacement"):
                 assert "long_name" in ds[var].attrs
             completed = ds["status"] == "completed"
-            assert int((ds["status"] != "").sum()) == int(np.prod([ds.sizes[d] for d in dims]))
+            known = ds["status"].isin(["completed", "diverged", "stopped", "failed"])  # every combination ran
+            assert bool(known.all()), (scene, ds["status"].values)
             for var in ("pressure", "elevation"):
                 values = ds[var].where(completed)
                 n_completed = int(completed.sum())

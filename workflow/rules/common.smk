@@ -67,6 +67,11 @@ def run_scene(wildcards):
     return RUNS.loc[wildcards.run, "scene"]
 
 
+def run_scene_hash(wildcards):
+    """The run's resolved scene, hashed (study.scene_fingerprint): a param, so that editing it reruns."""
+    return RUNS.loc[wildcards.run, "scene_hash"]
+
+
 # ---- the stability study -----------------------------------------------------------------------
 
 
@@ -83,6 +88,10 @@ def stability_file(variant, ext=".nc"):
 
 def variant_scene(wildcards):
     return STABILITY.loc[f"{study.STABILITY}/{wildcards.variant}", "scene"]
+
+
+def variant_scene_hash(wildcards):
+    return STABILITY.loc[f"{study.STABILITY}/{wildcards.variant}", "scene_hash"]
 
 
 def variant_runtime_minutes(wildcards):

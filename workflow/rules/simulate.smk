@@ -13,6 +13,7 @@ rule simulate:
         sweep=run_params,
         variant=None,
         solver=SOLVER,  # a changed solver reruns the run (params rerun trigger)
+        scene_hash=run_scene_hash,  # so does a changed scene file, motion file or config entry
     threads: 1
     resources:
         runtime=estimated_runtime_minutes,

@@ -16,6 +16,7 @@ rule simulate_stability:
         sweep={},
         variant="{variant}",
         solver=SOLVER,
+        scene_hash=variant_scene_hash,
     threads: 1
     resources:
         runtime=variant_runtime_minutes,

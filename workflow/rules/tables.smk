@@ -64,12 +64,11 @@ rule claims:
 rule predict_cost:
     input:
         collected=collected_files,
+        study=config["cost"]["predict_for"],  # the study config it predicts
     output:
         csv=report(f"{R}/tables/cost_prediction.csv", caption="../report/cost_prediction.rst", category="Tables",
                    labels={"table": "cost_prediction"}),
         md=f"{R}/tables/cost_prediction.md",
-    params:
-        cores=workflow.cores,
     log:
         f"{R}/tables/cost_prediction.log",
     script:

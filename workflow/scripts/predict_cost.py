@@ -14,6 +14,7 @@ predicts config cost.predict_for (default config/config.yaml). Command line:
 ``python workflow/scripts/predict_cost.py --study config/config.yaml --calibrate results/smoke/collected/*.nc``.
 """
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -125,11 +126,11 @@ def report(frame, model, target, cores):
 
 
 def from_snakemake(smk):
-    target = smk.config["cost"]["predict_for"]
+    target = smk.input.study
     study_config = study.validate_config(study.load_config(study.REPO / target))
     meas = measurements(smk.input.collected)
     frame, runs, model = predict(study_config, meas, smk.config["cost"]["particle_steps_per_second"])
-    text = report(frame, model, target, smk.params.cores)
+    text = report(frame, model, target, os.cpu_count())  # this machine's cores (not a param: -j reruns nothing)
     print(text)
     Path(smk.log[0]).write_text(text + "\n\nper run:\n" + runs.to_string(index=False) + "\n")
     write(frame, smk.output.csv, smk.output.md, f"Predicted cost of {target}",

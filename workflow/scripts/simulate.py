@@ -5,7 +5,8 @@ stability variant, ``params.variant`` its name) both use it.
 
 The scene file, the sweep values of this run and the config's per-scene settings become solver
 overrides (study.scene_overrides); the solver writes the netCDF atomically. A run that diverges is a
-result (status 'diverged' in the file), not a failed job; only a scene error or a crash fails the job.
+result (status 'diverged' in the file), not a failed job; so is a solver crash (status 'failed', the
+exception in the file and the log). Only a scene error fails the job.
 """
 import logging
 import sys
@@ -22,6 +23,7 @@ def failed_dataset(scene, reason):
     import numpy as np
     import xarray as xr
     from solver.output import base_attributes, sweep_coordinates
+    from solver.runner import BODY_VARIABLES
 
     pressure = [p["name"] for p in scene["probes"]["pressure"]]
     gauges = [g["name"] for g in scene["probes"]["elevation"]]
@@ -44,8 +46,8 @@ def failed_dataset(scene, reason):
         ds["surge_front"] = (("time", "front_gauge"), np.full((1, len(fronts)), np.nan),
                              {"units": "m", "long_name": "surge front distance from the left wall"})
     if scene["body"] is not None:
-        for k in ("x", "y", "angle", "u", "v", "omega"):
-            ds[f"body_{k}"] = ("time", [np.nan], {"units": "rad" if k == "angle" else "m", "long_name": f"body {k}"})
+        for k, (units, long_name) in BODY_VARIABLES.items():
+            ds[f"body_{k}"] = ("time", [np.nan], {"units": units, "long_name": long_name})
     ds.attrs.update(base_attributes(scene, f"ISPH sloshing run: {scene['name']} (failed)"))
     ds.attrs.update({"status": "failed", "status_reason": reason, "time_reached": 0.0, "n_steps": 0,
                      "wall_time_s": 0.0, "n_particles": 0, "n_fluid": 0})

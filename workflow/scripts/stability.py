@@ -40,7 +40,7 @@ def energy_scale(ds, scene):
     return mass * scene["gravity"] * scene["fluid"]["fill_depth"]
 
 
-def first_warning(t, density, pcg, gain, mgd, end_time=None, warning=None):
+def first_warning(t, density, pcg, gain, mgd, warning=None):
     """``(sign, time)`` of the first warning sign (see the module docstring), ``("", nan)`` if none."""
     w = {**DEFAULT_WARNING, **(warning or {})}
     t, density, pcg, gain = (np.asarray(a, dtype=float) for a in (t, density, pcg, gain))
@@ -85,7 +85,7 @@ def run_metrics(ds, scene, warning=None):
         return float(f(a)) if a.size else np.nan
 
     status = str(ds.attrs["status"])
-    sign, when = first_warning(t, density, pcg, gain, mgd, scene["end_time"], warning)
+    sign, when = first_warning(t, density, pcg, gain, mgd, warning)
     reached = float(ds.attrs["time_reached"])
     return {
         "status": status, "status_reason": str(ds.attrs.get("status_reason", "")),

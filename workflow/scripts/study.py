@@ -19,6 +19,8 @@ repeats a study run exactly (column ``same_as``) reads that run's file instead o
 Importable without Snakemake (the tests and ``predict_cost.py`` use it).
 """
 import copy
+import hashlib
+import json
 import re
 import sys
 from pathlib import Path
@@ -180,9 +182,27 @@ def resolve_scene(config, name, params, variant=None):
         raise StudyConfigError(f"config: scene {name!r} ({path}), run {run_id(name, params)}: {err}") from err
 
 
+def scene_fingerprint(scene):
+    """Short hash of a resolved scene (the scene file with the run's overrides) and of its motion CSV's
+    content, leaving out the free text (``description``, ``references``), which changes no result.
+
+    The simulate rules take it as a parameter, so Snakemake's params rerun trigger reruns a run when its
+    scene file, its motion file or the config's settings for it change; the CSV's path is left out (a
+    moved checkout reruns nothing).
+    """
+    physics = {k: v for k, v in scene.items() if k not in ("description", "references")}
+    digest = hashlib.sha256()
+    if scene["excitation"]["type"] == "csv":
+        digest.update(Path(scene["excitation"]["file"]).read_bytes())
+        physics["excitation"] = {**scene["excitation"], "file": None}
+    digest.update(json.dumps(physics, sort_keys=True).encode())
+    return digest.hexdigest()[:16]
+
+
 def run_table(config, check_scenes=True):
     """One row per simulation: index run id; columns scene, role, bc, d0, beta, solver, variant (None if
-    n/a) and same_as (the study run a stability variant repeats, see ``link_shared_variants``).
+    n/a), same_as (the study run a stability variant repeats, see ``link_shared_variants``) and
+    scene_hash (``scene_fingerprint`` of the resolved scene; None without ``check_scenes``).
 
     The study's runs first, then the stability variants (role ``stability``, see ``stability_rows``).
     """
@@ -228,6 +248,7 @@ def run_table(config, check_scenes=True):
     if table.index.has_duplicates:
         dup = table.index[table.index.duplicated()][0]
         raise StudyConfigError(f"config: the sweep lists a run twice ({dup}); remove duplicate values")
+    table["scene_hash"] = [scene_fingerprint(resolved[run]) if run in resolved else None for run in table.index]
     return link_shared_variants(config, table, resolved)
 
 
@@ -372,16 +393,9 @@ def job_wall_time(benchmark, solver_wall_time_s):
 
 def particle_count(scene):
     """Exact number of particles of a resolved scene (built with the solver's own geometry)."""
-    from solver.geometry import build_particles, dummy_layers
+    from solver.geometry import build_particles
 
-    try:
-        return int(build_particles(scene).x.size)
-    except ValueError:  # geometry the lattice builder cannot count (e.g. a baffle thinner than d0): estimate
-        d0, n = scene["numerics"]["d0"], dummy_layers(scene)
-        length, height = scene["tank"]["length"], scene["tank"]["height"]
-        fluid = length * scene["fluid"]["fill_depth"] / d0 ** 2
-        wall = ((length + 2 * n * d0) * (height + 2 * n * d0) - length * height) / d0 ** 2
-        return int(fluid + wall)
+    return int(build_particles(scene).x.size)
 
 
 def predicted_steps(scene, mean_dt=None):

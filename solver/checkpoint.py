@@ -1,7 +1,8 @@
 """Checkpoints: the complete state of a run, written atomically, so a killed run resumes exactly.
 
-A checkpoint holds the particle arrays, the time and step count, the rigid body, the timers and
-everything recorded so far, together with the resolved scene it belongs to. Resuming from it
+A checkpoint holds the particle arrays, the time and step count, the rigid body, the linear solver's
+reused state (``amg_pcg``'s hierarchy and its age), the timers and everything recorded so far,
+together with the resolved scene it belongs to. Resuming from it
 replays the very same steps as an uninterrupted run (every kernel is deterministic), so the result
 matches it to the last bit. A checkpoint of another scene (say, the same file after an edit) or of
 other solver code (any change to a file of the package since it was written) is never used: it is
@@ -17,7 +18,7 @@ from pathlib import Path
 
 import yaml
 
-FORMAT = 1
+FORMAT = 2  # 2: with the linear solver's state
 
 
 def scene_key(scene):
@@ -52,6 +53,7 @@ def save(path, sim, rec, wall_time):
         "format": FORMAT, "scene": scene_key(sim.scene), "code": code_key(), "wall_time": wall_time,
         "t": sim.t, "n_steps": sim.n_steps, "tank_work": sim.tank_work, "energy0": sim.energy0, "timers": dict(sim.timers), "last": dict(sim.last),
         "particles": {k: getattr(pa, k).copy() for k in ("x", "y", "u", "v", "p")},
+        "linear_solver": {k: getattr(sim.solver, k) for k in sim.solver.checkpointed},
         "body": None if sim.body is None else {k: getattr(sim.body, k) for k in
                                                ("center", "angle", "velocity", "omega")},
         "recorder": {k: getattr(rec, k) for k in ("times", "pressure", "completeness", "elevation", "front", "body",
@@ -90,6 +92,8 @@ def restore(path, sim, rec):
     sim.tank_work, sim.energy0 = state["tank_work"], state["energy0"]
     sim.timers.update(state["timers"])
     sim.last = state["last"]
+    for k, v in state["linear_solver"].items():
+        setattr(sim.solver, k, v)
     if state["body"] is not None:
         for k, v in state["body"].items():
             setattr(sim.body, k, v)

@@ -50,7 +50,10 @@ def _dot(a, b):
 def jacobi_pcg(rowptr, cols, vals, b, x, tol, max_iter):
     """Jacobi-preconditioned CG, in place on ``x``; returns ``(iterations, relative residual)``.
 
-    The diagonal is the first entry of each row (see :func:`solver.ppe.assemble`).
+    The diagonal is the first entry of each row (see :func:`solver.ppe.assemble`). The loop stops on the
+    recurred residual; the true residual ``||b - A x|| / ||b||`` is then computed (one product more) and
+    returned, and should round-off have let it drift above ``tol``, CG restarts from ``x``, as
+    :func:`amg_pcg` does.
     """
     n = b.size
     bnorm = np.sqrt(_dot(b, b))
@@ -61,36 +64,42 @@ def jacobi_pcg(rowptr, cols, vals, b, x, tol, max_iter):
     for r in range(n):
         inv_diag[r] = 1.0 / vals[rowptr[r]]
     r_vec = np.empty(n)
-    _matvec(rowptr, cols, vals, x, r_vec)
-    for k in range(n):
-        r_vec[k] = b[k] - r_vec[k]
-    z = r_vec * inv_diag
-    d = z.copy()
+    z = np.empty(n)
+    d = np.empty(n)
     q = np.empty(n)
-    rz = _dot(r_vec, z)
-    res = np.sqrt(_dot(r_vec, r_vec)) / bnorm
     it = 0
-    while res > tol and it < max_iter:
-        _matvec(rowptr, cols, vals, d, q)
-        step = rz / _dot(d, q)
+    while True:
+        _matvec(rowptr, cols, vals, x, r_vec)
         for k in range(n):
-            x[k] += step * d[k]
-            r_vec[k] -= step * q[k]
-            z[k] = r_vec[k] * inv_diag[k]
-        rz_new = _dot(r_vec, z)
-        beta = rz_new / rz
-        rz = rz_new
-        for k in range(n):
-            d[k] = z[k] + beta * d[k]
+            r_vec[k] = b[k] - r_vec[k]
         res = np.sqrt(_dot(r_vec, r_vec)) / bnorm
-        it += 1
-    return it, res
+        if res <= tol or it >= max_iter or not np.isfinite(res):
+            return it, res
+        for k in range(n):
+            z[k] = r_vec[k] * inv_diag[k]
+            d[k] = z[k]
+        rz = _dot(r_vec, z)
+        while res > tol and it < max_iter:
+            _matvec(rowptr, cols, vals, d, q)
+            step = rz / _dot(d, q)
+            for k in range(n):
+                x[k] += step * d[k]
+                r_vec[k] -= step * q[k]
+                z[k] = r_vec[k] * inv_diag[k]
+            rz_new = _dot(r_vec, z)
+            beta = rz_new / rz
+            rz = rz_new
+            for k in range(n):
+                d[k] = z[k] + beta * d[k]
+            res = np.sqrt(_dot(r_vec, r_vec)) / bnorm
+            it += 1
 
 
 class JacobiPCG:
     """The paper's solver: CG with diagonal scaling (numba)."""
 
     name = "jacobi_pcg"
+    checkpointed = ()  # attributes a checkpoint must keep for a resumed run to match (solver.checkpoint)
 
     def __init__(self, tol, max_iter):
         self.tol, self.max_iter = tol, max_iter
@@ -459,6 +468,7 @@ class AmgPCG:
 
     name = "amg_pcg"
     setup_options = {"strength": "evolution", "max_coarse": 200}
+    checkpointed = ("_hierarchy", "_age", "_fresh_iterations")  # the reused hierarchy, for an exact resume
 
     def __init__(self, tol, max_iter, reuse=50, symmetric=True, blocks=None):
         self.tol, self.max_iter, self.reuse, self.symmetric = tol, max_iter, reuse, symmetric
@@ -536,6 +546,7 @@ class Direct:
     """Sparse LU factorisation (scipy ``splu``)."""
 
     name = "direct"
+    checkpointed = ()
 
     def __init__(self, tol, max_iter):
         self.tol = tol

@@ -78,8 +78,8 @@ class Recorder:
         sim, scene = self.sim, self.sim.scene
         probes = sim.probes
         ds = xr.Dataset(coords={
-            "time": ("time", np.array(self.times), {"units": "s", "long_name": "simulated time",
-                                                    "standard_name": "time"}),
+            # no CF standard_name "time": CF wants "s since <epoch>" for it, which xarray would decode to dates
+            "time": ("time", np.array(self.times), {"units": "s", "long_name": "simulated time since the start"}),
             "pressure_probe": ("pressure_probe", np.array(probes.pressure_names, dtype=str),
                                {"long_name": "pressure probe"}),
             "gauge": ("gauge", np.array(probes.elevation_names, dtype=str), {"long_name": "wave gauge"}),

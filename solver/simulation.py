@@ -44,7 +44,7 @@ STEP_DIAGNOSTICS = {
     "pcg_iterations": ("1", "linear solver iterations"),
     "pcg_residual": ("1", "final relative residual of the pressure solve"),
     "n_free_surface": ("1", "number of free-surface fluid particles"),
-    "n_collisions": ("1", "particle-wall and fluid-body collisions corrected this step"),
+    "n_collisions": ("1", "particle-wall, fluid-body and body-wall collisions corrected this step"),
     "density_error_mean": ("1", "mean |rho/rho0 - 1| over interior fluid particles"),
     "density_error_max": ("1", "max |rho/rho0 - 1| over interior fluid particles"),
     "fluid_volume": ("m2", "fluid volume sum_fluid V / max(rho_i / rho0, 1)"),

@@ -142,6 +142,9 @@ def test_solvers_agree_with_spsolve(lattice, name):
     result = make_solver(name, 1e-9, 5000).solve(rowptr, cols, vals, b, np.zeros_like(b))
     assert result.converged
     assert np.linalg.norm(result.x - exact) / np.linalg.norm(exact) < 1e-6
+    a = scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(b.size, b.size))
+    true_residual = np.linalg.norm(b - a @ result.x) / np.linalg.norm(b)
+    assert true_residual <= 1e-9 and result.residual == pytest.approx(true_residual, rel=1e-6)  # the true one
 
 
 def test_pcg_reports_non_convergence(lattice):

@@ -30,6 +30,28 @@ def test_stopped_run_resumes_to_the_uninterrupted_result(tmp_path, uninterrupted
         xr.testing.assert_equal(resumed[name], uninterrupted[name])
 
 
+def test_amg_pcg_run_resumes_to_the_uninterrupted_result(tmp_path, monkeypatch):
+    """The checkpoint keeps amg_pcg's reused hierarchy and its age: stopped mid-hierarchy (step 37 of
+    its 50), the run resumes to the same bits; rebuilt at the resume instead, it would not."""
+    from solver.linsolve import AmgPCG
+
+    scene = load_scene(SCENES / "E_free_sloshing.yaml", ["numerics.d0=0.02", "end_time=0.12",
+                                                        "numerics.linear_solver=amg_pcg", "output.snapshot_times=[]"])
+    whole = run(scene)
+
+    def stopped_and_resumed(name):
+        checkpoint = tmp_path / name
+        run(scene, checkpoint=checkpoint, max_steps=37)
+        return run(scene, checkpoint=checkpoint)
+
+    resumed = stopped_and_resumed("kept.checkpoint")
+    for name in ("pressure", "elevation", "pcg_iterations", "pcg_residual", "kinetic_energy"):
+        xr.testing.assert_equal(resumed[name], whole[name])
+    monkeypatch.setattr(AmgPCG, "checkpointed", ())
+    rebuilt = stopped_and_resumed("rebuilt.checkpoint")
+    assert not rebuilt["pcg_residual"].equals(whole["pcg_residual"])
+
+
 def test_checkpoint_of_another_scene_is_not_used(tmp_path, uninterrupted):
     checkpoint = tmp_path / "run.checkpoint"
     run(load_scene(SCENES / "C_floating_body.yaml", OVERRIDES + ["numerics.alpha=0.2"]), checkpoint=checkpoint,

@@ -392,4 +392,5 @@ def test_validation_scene_smoke(name):
     assert np.isfinite(ds.kinetic_energy.values).all() and np.isfinite(ds.pressure.values).all()
     for probe in VALIDATION_SCENES[name]:
         if probe.startswith(("sensor", "P")):
-            assert float(ds.probe_x.sel(pressure_probe=probe)) == scene["tank"]["length"]  # on the wall face
+            # on the scene's wall (the built face is at round(L / d0) d0: 1.60 m for Lobovsky's 1.61 at d0 = 0.02)
+            assert float(ds.probe_x.sel(pressure_probe=probe)) == scene["tank"]["length"]

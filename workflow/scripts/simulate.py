@@ -27,7 +27,7 @@ def failed_dataset(scene, reason):
 
     pressure = [p["name"] for p in scene["probes"]["pressure"]]
     gauges = [g["name"] for g in scene["probes"]["elevation"]]
-    ds = xr.Dataset(coords={"time": ("time", [0.0], {"units": "s", "long_name": "simulated time"}),
+    ds = xr.Dataset(coords={"time": ("time", [0.0], {"units": "s", "long_name": "simulated time since the start"}),
                             "pressure_probe": ("pressure_probe", np.array(pressure, dtype=str)),
                             "gauge": ("gauge", np.array(gauges, dtype=str)),
                             "step_time": ("step", np.zeros(0), {"units": "s"}), **sweep_coordinates(scene)})

@@ -184,6 +184,33 @@ def face_normals(scene, particles):
     return _unit(qx - particles.x, qy - particles.y)
 
 
+def reflect_normals(scene, particles):
+    """The wall normals of ``numerics.wall_velocity = reflect``: :func:`face_normals`, except for a baffle
+    dummy in its own half of the baffle (between its face and the mid-plane), which the water above the
+    baffle's top sees too (:func:`solver.operators.pair_quantities`). It takes the unit vector to the
+    nearest point of the baffle's boundary on its side: its face, the top (``n = (0, 1)``), or, equally
+    near both, the top corner (the diagonal, as a tank corner's dummy has), so that water falling onto
+    the top is reflected there too. A dummy beyond the mid-plane is seen only by its side's water below
+    the top and keeps its face's normal.
+    """
+    nx, ny = face_normals(scene, particles)
+    ghost = particles.side != 0
+    if not ghost.any():
+        return nx, ny
+    left, right, top = baffle_faces(scene["baffle"], scene["numerics"]["d0"])
+    cut_x, _ = baffle_cut(scene)
+    x, y, side = particles.x, particles.y, particles.side
+    own_half = ghost & np.where(side < 0, x < cut_x, x > cut_x) & (y < top)
+    face_x = np.where(side < 0, left, right)
+    to_face, to_top = np.abs(face_x - x), top - y
+    corner = own_half & np.isclose(to_top, to_face, rtol=0.0, atol=1e-9 * scene["numerics"]["d0"])
+    below_top = own_half & ~corner & (to_top < to_face)
+    cx, cy = _unit(face_x - x, top - y)
+    nx = np.where(corner, cx, np.where(below_top, 0.0, nx))
+    ny = np.where(corner, cy, np.where(below_top, 1.0, ny))
+    return nx, ny
+
+
 def wall_normals(scene, particles):
     """Unit normal of the wall face each wall particle stands behind, pointing into the water.
 

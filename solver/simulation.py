@@ -23,7 +23,7 @@ import numpy as np
 from . import ppe
 from .excitation import Excitation
 from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, lattice_kernel_sum, smoothing_length,
-                       face_normals, wall_face_points, wall_normals)
+                       reflect_normals, wall_face_points, wall_normals)
 from .jit import unsigned
 from .kernels import w
 from .linsolve import make_solver
@@ -91,7 +91,7 @@ class Simulation:
         self.face_x, self.face_y = wall_face_points(scene, pa)
         self.wall_normal = None  # unit normal of each dummy's face, for numerics.wall_velocity = reflect
         if scene["numerics"]["wall_velocity"] == "reflect":
-            self.wall_normal = face_normals(scene, pa)
+            self.wall_normal = reflect_normals(scene, pa)
             self._wall_uv = (np.empty(pa.n), np.empty(pa.n))
         self.collision_normals = wall_normals(scene, pa) if num["collision_normal"] == "wall" else (np.empty(0), np.empty(0))
         self.baffle_box = baffle_faces(scene["baffle"], self.d0) if scene["baffle"] is not None else None

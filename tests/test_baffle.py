@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from solver import load_scene, run
-from solver.geometry import baffle_cut, baffle_faces, wall_normals
+from solver.geometry import baffle_cut, baffle_faces, build_particles, face_normals, reflect_normals, wall_normals
 from solver.operators import collisions
 from solver.particles import FLUID, WALL
 from solver.probes import Probes
@@ -116,6 +116,32 @@ def test_baffle_scene_conserves_volume_and_is_never_crossed():
     assert ds.attrs["status"] == "completed", ds.attrs["status_reason"]
     drift = float(abs(ds.fluid_volume / ds.fluid_volume[0] - 1).max())
     assert drift < 0.01, f"volume drift {drift:.4f}"
+
+
+def test_reflect_normals_of_the_baffle_include_its_top():
+    """``numerics.wall_velocity = reflect`` at d0 = 0.005 (two columns in each half of the 0.02 m baffle):
+    in its own half, a top-row dummy reflects the vertical velocity (before, every baffle dummy had its
+    side face's normal, so water falling onto the top kept its downward velocity in the dummies there)
+    and a top-corner dummy the diagonal to its corner; every other dummy keeps its face's normal."""
+    d0 = 0.005
+    scene = load_scene(SCENES / "D_baffle.yaml", [f"numerics.d0={d0}"])
+    pa = build_particles(scene)
+    nx, ny = reflect_normals(scene, pa)
+    fx, fy = face_normals(scene, pa)
+    left, right, top = baffle_faces(scene["baffle"], d0)
+    cut_x = baffle_cut(scene)[0]
+    own_half = (pa.side != 0) & np.where(pa.side < 0, pa.x < cut_x, pa.x > cut_x)
+    top_row = own_half & (np.abs(pa.y - (top - 0.5 * d0)) < 1e-9)
+    at_face = np.abs(pa.x - np.where(pa.side < 0, left + 0.5 * d0, right - 0.5 * d0)) < 1e-9
+    corners, inner = top_row & at_face, top_row & ~at_face
+    assert corners.sum() == 2 and inner.sum() == 2
+    assert np.allclose(nx[inner], 0.0) and np.allclose(ny[inner], 1.0)
+    assert np.allclose(ny[corners], np.sqrt(0.5)) and np.allclose(nx[corners], np.sqrt(0.5) * pa.side[corners])
+    changed = (nx != fx) | (ny != fy)
+    assert not (changed & ~own_half).any()  # the tank's dummies and those beyond the mid-plane
+    assert np.array_equal(np.flatnonzero(changed & (pa.y < top - 2 * d0)), [])  # face normals lower down
+    sim = Simulation(load_scene(SCENES / "D_baffle.yaml", [f"numerics.d0={d0}", "numerics.wall_velocity=reflect"]))
+    assert np.array_equal(sim.wall_normal[1], ny)
 
 
 def test_wall_normals_point_from_each_dummy_to_its_face(baffle_tank):

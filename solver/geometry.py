@@ -187,31 +187,23 @@ def face_normals(scene, particles):
 def reflect_normals(scene, particles):
     """The wall normals of ``numerics.wall_velocity = reflect``: :func:`face_normals`, except for a baffle
     dummy in its own half of the baffle (between its face and the mid-plane), which the water above the
-    baffle's top sees too (:func:`solver.operators.pair_quantities`). It takes the unit vector to the
-    nearest point of the baffle's boundary on its side: its face, the top (``n = (0, 1)``), or, equally
-    near both, the top corner (the diagonal, as a tank corner's dummy has), so that water falling onto
-    the top is reflected there too. A dummy beyond the mid-plane is seen only by its side's water below
-    the top and keeps its face's normal.
+    baffle's top sees too (:func:`solver.operators.pair_quantities`). It takes :func:`wall_normals`' normal,
+    to the nearer of its face and the top, with the diagonal to the top corner where both are equally
+    near (as a tank corner's dummy has), so that water falling onto the top is reflected there too. A
+    dummy beyond the mid-plane is seen only by its side's water below the top and keeps its face's normal.
     """
     nx, ny = face_normals(scene, particles)
     ghost = particles.side != 0
     if not ghost.any():
         return nx, ny
-    left, right, top = baffle_faces(scene["baffle"], scene["numerics"]["d0"])
-    cut_x, _ = baffle_cut(scene)
-    x, y, side = particles.x, particles.y, particles.side
-    own_half = ghost & np.where(side < 0, x < cut_x, x > cut_x) & (y < top)
-    face_x = np.where(side < 0, left, right)
-    to_face, to_top = np.abs(face_x - x), top - y
-    corner = own_half & np.isclose(to_top, to_face, rtol=0.0, atol=1e-9 * scene["numerics"]["d0"])
-    below_top = own_half & ~corner & (to_top < to_face)
-    cx, cy = _unit(face_x - x, top - y)
-    nx = np.where(corner, cx, np.where(below_top, 0.0, nx))
-    ny = np.where(corner, cy, np.where(below_top, 1.0, ny))
-    return nx, ny
+    cut_x, top = baffle_cut(scene)
+    x, side = particles.x, particles.side
+    own_half = ghost & np.where(side < 0, x < cut_x, x > cut_x) & (particles.y < top)
+    wx, wy = wall_normals(scene, particles, convex_corners="diagonal")
+    return np.where(own_half, wx, nx), np.where(own_half, wy, ny)
 
 
-def wall_normals(scene, particles):
+def wall_normals(scene, particles, convex_corners="none"):
     """Unit normal of the wall face each wall particle stands behind, pointing into the water.
 
     ``n = (q - r) / |q - r|`` with ``q`` the nearest point of the water's boundary: for tank dummies
@@ -221,7 +213,8 @@ def wall_normals(scene, particles):
     convex top corner, where no one direction keeps water out (a particle falling onto the top would
     slide along a diagonal into the corner): it gets ``n = 0``, and the collision falls back to the pair
     line there. 0 for fluid and body particles too. The collision direction of
-    ``numerics.collision_normal = wall`` (:func:`solver.operators.collisions`).
+    ``numerics.collision_normal = wall`` (:func:`solver.operators.collisions`). With ``convex_corners =
+    "diagonal"`` such a dummy gets the diagonal to its corner instead (:func:`reflect_normals`).
     """
     nx, ny = face_normals(scene, particles)
     ghost = particles.side != 0
@@ -237,8 +230,9 @@ def wall_normals(scene, particles):
         to_top = np.hypot(tx, ty)
         ux, uy = _unit(tx, ty)
         corner = ghost & np.isclose(to_top, to_face, rtol=0.0, atol=1e-9 * scene["numerics"]["d0"])
-        nx = np.where(corner, 0.0, np.where(ghost & (to_top < to_face), ux, nx))
-        ny = np.where(corner, 0.0, np.where(ghost & (to_top < to_face), uy, ny))
+        cx, cy = (0.0, 0.0) if convex_corners == "none" else _unit(qx - x, top - y)
+        nx = np.where(corner, cx, np.where(ghost & (to_top < to_face), ux, nx))
+        ny = np.where(corner, cy, np.where(ghost & (to_top < to_face), uy, ny))
     wall = particles.kind == WALL
     return np.where(wall, nx, 0.0), np.where(wall, ny, 0.0)
 

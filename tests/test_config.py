@@ -204,6 +204,33 @@ def test_documentation_links_resolve():
     assert not broken, broken
 
 
+def test_readme_code_map_names_what_exists():
+    """Every ``module.py``: ``name`` in the README's "Where the code is" table is defined in that
+    module of the solver package, and every ``Simulation.name`` in ``Simulation``, so a rename cannot
+    leave the map pointing at nothing."""
+    import importlib
+
+    from solver.simulation import Simulation
+
+    readme = (ROOT / "README.md").read_text()
+    section = readme.split("### Where the code is", 1)[1].split("\n## ", 1)[0]
+    rows = [line for line in section.splitlines() if line.startswith("| ") and "---" not in line][1:]
+    missing, named = [], 0
+    for row in rows:
+        cell = row.split("|")[2]
+        for part in cell.split(";"):
+            found = re.match(r"\s*`(\w+)\.py`: (.*)", part)
+            names = re.findall(r"`(\w+)`", found.group(2)) if found else []
+            module = importlib.import_module(f"solver.{found.group(1)}") if found else None
+            missing += [f"{found.group(1)}.{n}" for n in names if not hasattr(module, n)]
+            named += len(names)
+        for attr in re.findall(r"`Simulation\.(\w+)`", cell):
+            missing += [] if hasattr(Simulation, attr) else [f"Simulation.{attr}"]
+            named += 1
+    assert named >= 20, f"the code map names only {named} functions: is the table still there?"
+    assert not missing, f"the README's code map names what does not exist: {missing}"
+
+
 def test_baffle_over_an_odd_number_of_columns():
     raw = yaml.safe_load(open(SCENES / "D_baffle.yaml"))
     raw["baffle"] = {"x": 0.305, "height": 0.15, "thickness": 0.03}

@@ -31,11 +31,32 @@ class SolveResult:
 
 @parallel_njit
 def _matvec(rowptr, cols, vals, x, out):
-    for r in numba.prange(rowptr.size - 1):
-        s = 0.0
-        for k in range(rowptr[r], rowptr[r + 1]):
-            s += vals[k] * x[cols[k]]
-        out[r] = s
+    """``out = A x`` for CSR ``A``, two rows side by side, row pairs in parallel.
+
+    A row's sum is one chain of dependent additions (36 terms on average in a pressure matrix), so
+    summed alone it waits on the adder's latency; the two chains of a pair interleave. Each row keeps
+    its own order of summation, so the result is the same bits as one row at a time (7,820 rows,
+    285,292 entries, one thread: 237 -> 194 us; Jacobi-PCG's solve 70 -> 58 ms,
+    docs/speed.md).
+    """
+    n = rowptr.size - 1
+    for pair in numba.prange((n + 1) // 2):
+        r = 2 * pair
+        a, b = rowptr[r], rowptr[r + 1]
+        e = rowptr[r + 2] if r + 1 < n else b  # an odd last row pairs with an empty one
+        m = min(b - a, e - b)
+        s0 = 0.0
+        s1 = 0.0
+        for j in range(m):
+            s0 += vals[a + j] * x[cols[a + j]]
+            s1 += vals[b + j] * x[cols[b + j]]
+        for k in range(a + m, b):
+            s0 += vals[k] * x[cols[k]]
+        for k in range(b + m, e):
+            s1 += vals[k] * x[cols[k]]
+        out[r] = s0
+        if r + 1 < n:
+            out[r + 1] = s1
 
 
 @njit

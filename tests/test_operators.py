@@ -18,9 +18,9 @@ import scipy.sparse.linalg
 
 from solver import ppe
 from solver.geometry import lattice_kernel_sum
-from solver.jit import unsigned
+from solver.jit import columns, unsigned
 from solver.kernels import w
-from solver.linsolve import SOLVERS, AmgPCG, _vcycle, jacobi_pcg, make_solver, semidefinite_inverse, spectral_radius
+from solver.linsolve import SOLVERS, AmgPCG, _matvec, _vcycle, jacobi_pcg, make_solver, semidefinite_inverse, spectral_radius
 from solver.neighbours import find_neighbours
 from solver.operators import divergence, kernel_sum, pair_quantities, particle_shift, pressure_acceleration
 from solver.particles import FLUID
@@ -145,6 +145,33 @@ def test_solvers_agree_with_spsolve(lattice, name):
     a = scipy.sparse.csr_matrix((vals, cols, rowptr), shape=(b.size, b.size))
     true_residual = np.linalg.norm(b - a @ result.x) / np.linalg.norm(b)
     assert true_residual <= 1e-9 and result.residual == pytest.approx(true_residual, rel=1e-6)  # the true one
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+@pytest.mark.parametrize("n_rows", [1, 6, 7])
+def test_matvec_sums_each_row_in_order(n_rows, threads):
+    """The product sums two rows side by side; each row's terms must still be added in the order they
+    are stored, one at a time, so the bits are those of the plain row loop: rows of unequal length,
+    empty rows and an odd last row, on one and on two threads."""
+    rng = np.random.default_rng(n_rows)
+    lengths = rng.integers(0, 9, n_rows)
+    lengths[n_rows // 2] = 0
+    rowptr = np.concatenate([[0], np.cumsum(lengths)])
+    cols = rng.integers(0, n_rows, rowptr[-1])
+    vals = rng.standard_normal(rowptr[-1]) * 10.0 ** rng.integers(-8, 9, rowptr[-1])
+    x = rng.standard_normal(n_rows)
+    in_order = np.zeros(n_rows)
+    for r in range(n_rows):
+        for k in range(rowptr[r], rowptr[r + 1]):
+            in_order[r] += vals[k] * x[cols[k]]
+    out = np.full(n_rows, np.nan)
+    previous = numba.get_num_threads()
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    try:
+        _matvec(unsigned(rowptr), columns(cols), vals, x, out)
+    finally:
+        numba.set_num_threads(previous)
+    np.testing.assert_array_equal(out, in_order)
 
 
 def test_pcg_reports_non_convergence(lattice):

@@ -13,7 +13,7 @@ import numba
 import numpy as np
 
 from solver import load_scene
-from solver.jit import one_blas_thread
+from solver.jit import keep_freed_memory, one_blas_thread
 from solver.simulation import Simulation
 
 
@@ -42,6 +42,7 @@ def main():
     parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args()
     numba.set_num_threads(args.threads)
+    keep_freed_memory()  # as solver.run does
     print(f"threads = {args.threads}, {args.steps} steps after {args.warmup} warm-up steps")
     print(f"{'d0':>6} {'solver':>11} {'particles':>9} {'particle-steps/s':>16} {'ms/step':>8} {'iter/step':>9}"
           f" {'neighbours':>10} {'assembly':>9} {'solve':>6} {'rest':>6}")

@@ -4,6 +4,9 @@
 ``cache=True`` lets a second process reuse the compiled machine code.
 Set ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain Python (the unit tests pass that way too).
 """
+import ctypes
+import ctypes.util
+
 import numba
 import numpy as np
 from threadpoolctl import threadpool_info, threadpool_limits
@@ -66,6 +69,34 @@ def one_blas_thread():
     return threadpool_limits(limits=1, user_api="blas")
 
 
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3  # glibc's malloc.h
+_freed_memory_kept = False
+
+
+def keep_freed_memory():
+    """Have glibc's ``malloc`` keep the memory a step frees for the next step (process-wide, once).
+
+    Each step allocates its neighbour list, pair quantities and pressure matrix afresh (about 14 MB at
+    d0 = 0.005). By default glibc maps an allocation that large from the system and unmaps it when
+    freed (or trims the heap top), so every step touches new pages, and each first touch faults
+    (several microseconds each on this project's virtual machine): ``pair_quantities`` on scene E at
+    d0 = 0.005 (292,260 pairs, one thread) takes 12.6-14.0 ms writing into fresh arrays, 4.7-5.3 ms
+    into reused ones, and 4.9 ms with the two thresholds below raised (both are needed: either alone
+    changes nothing). The results are the same bits; the memory stays with the process instead of
+    going back to the system between steps (docs/speed.md). Returns whether it took effect (False
+    where the C library is not glibc).
+    """
+    global _freed_memory_kept
+    if not _freed_memory_kept:
+        try:
+            libc = ctypes.CDLL(ctypes.util.find_library("c"))
+            mallopt = libc.mallopt
+        except (OSError, AttributeError, TypeError):
+            return False
+        _freed_memory_kept = bool(mallopt(_M_TRIM_THRESHOLD, 2**31 - 1) and mallopt(_M_MMAP_THRESHOLD, 32 << 20))
+    return _freed_memory_kept
+
+
 def blas_threads():
     """The largest thread count of the BLAS libraries loaded now (0 if none is)."""
     return max((pool["num_threads"] for pool in threadpool_info() if pool["user_api"] == "blas"), default=0)
@@ -79,4 +110,5 @@ def jit_attributes():
         "numba_disable_jit": str(bool(numba.config.DISABLE_JIT)),
         "numba_threads": int(numba.get_num_threads()),
         "blas_threads": int(blas_threads()),
+        "malloc_keeps_freed_memory": str(_freed_memory_kept),
     }

@@ -9,7 +9,7 @@ import numpy as np
 import xarray as xr
 
 from . import checkpoint as checkpoints
-from .jit import one_blas_thread
+from .jit import keep_freed_memory, one_blas_thread
 from .output import base_attributes, sweep_coordinates, write_atomic
 from .particles import KIND_NAMES
 from .simulation import STEP_DIAGNOSTICS, Diverged, Simulation
@@ -139,8 +139,10 @@ def run(scene, output=None, progress=False, max_steps=None, checkpoint=None, che
     (status ``"stopped"``). ``checkpoint``: a file to resume from if it exists, rewritten every
     ``checkpoint_every`` wall-clock seconds, when stopped or on SIGTERM/SIGINT, and deleted once the
     run has ended (completed or diverged); a resumed run matches an uninterrupted one exactly.
-    BLAS runs on one thread meanwhile (:func:`~solver.jit.one_blas_thread`).
+    BLAS runs on one thread meanwhile (:func:`~solver.jit.one_blas_thread`), and the C library keeps
+    the memory a step frees for the next (:func:`~solver.jit.keep_freed_memory`).
     """
+    keep_freed_memory()
     with one_blas_thread():
         return _run(scene, output, progress, max_steps, checkpoint, checkpoint_every)
 

@@ -1,5 +1,8 @@
 """Smoke runs of every scene and wall condition, run status on failure, and the netCDF output."""
+import ctypes
+import ctypes.util
 import os
+import platform
 import subprocess
 import sys
 
@@ -65,6 +68,30 @@ def test_a_run_steps_with_one_blas_thread_and_gives_the_others_back(monkeypatch)
         pytest.skip("BLAS allows one thread only here")
     assert seen == [1, 1, 1] and ds.attrs["blas_threads"] == 1
     assert after == outside
+
+
+class _MallInfo2(ctypes.Structure):
+    _fields_ = [(name, ctypes.c_size_t) for name in
+                ("arena", "ordblks", "smblks", "hblks", "hblkhd", "usmblks", "fsmblks", "uordblks", "fordblks", "keepcost")]
+
+
+@pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="the setting is glibc's malloc's")
+def test_a_run_keeps_the_memory_a_step_frees():
+    """After a run has started (solver.jit.keep_freed_memory), an array of a step's size comes from the
+    heap, not from a fresh mapping, and its memory stays in the heap once freed, so the next step's
+    arrays reuse pages that have already been touched."""
+    libc = ctypes.CDLL(ctypes.util.find_library("c"))
+    if not hasattr(libc, "mallinfo2"):
+        pytest.skip("glibc older than 2.33 (no mallinfo2)")
+    libc.mallinfo2.restype = _MallInfo2
+    scene = load_scene(SCENES / "E_free_sloshing.yaml", ["numerics.d0=0.02", "output.snapshot_times=[]"])
+    ds = run(scene, max_steps=2)
+    assert ds.attrs["malloc_keeps_freed_memory"] == "True"
+    mapped = libc.mallinfo2().hblkhd
+    pair_data = np.ones(2_000_000)  # 16 MB
+    assert libc.mallinfo2().hblkhd == mapped
+    del pair_data
+    assert libc.mallinfo2().fordblks >= 16_000_000
 
 
 def test_pcg_iteration_cap_stops_the_run_as_diverged():

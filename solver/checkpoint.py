@@ -55,7 +55,7 @@ def save(path, sim, rec, wall_time):
         "particles": {k: getattr(pa, k).copy() for k in ("x", "y", "u", "v", "p")},
         "linear_solver": {k: getattr(sim.solver, k) for k in sim.solver.checkpointed},
         "body": None if sim.body is None else {k: getattr(sim.body, k) for k in
-                                               ("center", "angle", "velocity", "omega")},
+                                               ("center", "angle", "velocity", "omega", "caught_contacts")},
         "recorder": {k: getattr(rec, k) for k in ("times", "pressure", "completeness", "elevation", "front", "body",
                                                   "step_time", "steps", "snapshots")},
     }

@@ -28,6 +28,17 @@ def njit(*args, **kwargs):
     return numba.njit(*args, **options)
 
 
+@njit
+def ordered_dot(a, b):
+    """``sum_k a_k b_k`` summed in index order, so the same bits on every CPU. ``np.dot`` of two vectors
+    calls BLAS, whose kernel (and so its summation order) OpenBLAS picks for the CPU: the rigid body's
+    momenta taken with it made scene C another run on every machine (tests/test_body.py)."""
+    s = 0.0
+    for k in range(a.size):
+        s += a[k] * b[k]
+    return s
+
+
 def parallel_njit(func):
     """``njit`` with ``parallel=True`` for loops written with ``numba.prange``."""
     return numba.njit(**{**JIT_OPTIONS, "parallel": True})(func)

@@ -18,7 +18,7 @@ import numpy as np
 import scipy.sparse
 import scipy.sparse.linalg
 
-from .jit import columns, njit, parallel_njit, unsigned
+from .jit import columns, njit, ordered_dot, parallel_njit, unsigned
 
 
 @dataclass
@@ -60,14 +60,6 @@ def _matvec(rowptr, cols, vals, x, out):
 
 
 @njit
-def _dot(a, b):
-    s = 0.0
-    for k in range(a.size):
-        s += a[k] * b[k]
-    return s
-
-
-@njit
 def jacobi_pcg(rowptr, cols, vals, b, x, tol, max_iter):
     """Jacobi-preconditioned CG, in place on ``x``; returns ``(iterations, relative residual)``.
 
@@ -77,7 +69,7 @@ def jacobi_pcg(rowptr, cols, vals, b, x, tol, max_iter):
     :func:`amg_pcg` does.
     """
     n = b.size
-    bnorm = np.sqrt(_dot(b, b))
+    bnorm = np.sqrt(ordered_dot(b, b))
     if bnorm == 0.0:
         x[:] = 0.0
         return 0, 0.0
@@ -93,26 +85,26 @@ def jacobi_pcg(rowptr, cols, vals, b, x, tol, max_iter):
         _matvec(rowptr, cols, vals, x, r_vec)
         for k in range(n):
             r_vec[k] = b[k] - r_vec[k]
-        res = np.sqrt(_dot(r_vec, r_vec)) / bnorm
+        res = np.sqrt(ordered_dot(r_vec, r_vec)) / bnorm
         if res <= tol or it >= max_iter or not np.isfinite(res):
             return it, res
         for k in range(n):
             z[k] = r_vec[k] * inv_diag[k]
             d[k] = z[k]
-        rz = _dot(r_vec, z)
+        rz = ordered_dot(r_vec, z)
         while res > tol and it < max_iter:
             _matvec(rowptr, cols, vals, d, q)
-            step = rz / _dot(d, q)
+            step = rz / ordered_dot(d, q)
             for k in range(n):
                 x[k] += step * d[k]
                 r_vec[k] -= step * q[k]
                 z[k] = r_vec[k] * inv_diag[k]
-            rz_new = _dot(r_vec, z)
+            rz_new = ordered_dot(r_vec, z)
             beta = rz_new / rz
             rz = rz_new
             for k in range(n):
                 d[k] = z[k] + beta * d[k]
-            res = np.sqrt(_dot(r_vec, r_vec)) / bnorm
+            res = np.sqrt(ordered_dot(r_vec, r_vec)) / bnorm
             it += 1
 
 
@@ -278,7 +270,7 @@ def amg_pcg(a_ptr, a_cols, a_vals, diag, bounds, crossing, p_ptr, p_cols, p_vals
     """
     ptr, cols, vals = a_ptr[0], a_cols[0], a_vals[0]
     n = b.size
-    bnorm = np.sqrt(_dot(b, b))
+    bnorm = np.sqrt(ordered_dot(b, b))
     if bnorm == 0.0:
         x[:] = 0.0
         return 0, 0.0
@@ -291,26 +283,26 @@ def amg_pcg(a_ptr, a_cols, a_vals, diag, bounds, crossing, p_ptr, p_cols, p_vals
         _matvec(ptr, cols, vals, x, q)
         for k in range(n):
             r[k] = b[k] - q[k]
-        res = np.sqrt(_dot(r, r)) / bnorm
+        res = np.sqrt(ordered_dot(r, r)) / bnorm
         if res <= tol or it >= max_iter or not np.isfinite(res):
             return it, res
         _vcycle(a_ptr, a_cols, a_vals, diag, bounds, crossing, p_ptr, p_cols, p_vals,
                 r_ptr, r_cols, r_vals, coarse_inverse, xs, bs, rs, symmetric)
         d[:] = z
-        rz = _dot(r, z)
+        rz = ordered_dot(r, z)
         while res > tol and it < max_iter:
             _matvec(ptr, cols, vals, d, q)
-            step = rz / _dot(d, q)
+            step = rz / ordered_dot(d, q)
             for k in range(n):
                 x[k] += step * d[k]
                 r[k] -= step * q[k]
-            res = np.sqrt(_dot(r, r)) / bnorm
+            res = np.sqrt(ordered_dot(r, r)) / bnorm
             it += 1
             if res <= tol:
                 break
             _vcycle(a_ptr, a_cols, a_vals, diag, bounds, crossing, p_ptr, p_cols, p_vals,
                     r_ptr, r_cols, r_vals, coarse_inverse, xs, bs, rs, symmetric)
-            rz_new = _dot(r, z)
+            rz_new = ordered_dot(r, z)
             beta = rz_new / rz
             rz = rz_new
             for k in range(n):
@@ -359,7 +351,7 @@ def _power_iteration(ptr, cols, vals, x, tol, max_iter):
     """
     n = x.size
     y = np.empty(n)
-    scale = np.sqrt(_dot(x, x))
+    scale = np.sqrt(ordered_dot(x, x))
     for r in range(n):
         x[r] /= scale
     rho = 0.0
@@ -369,7 +361,7 @@ def _power_iteration(ptr, cols, vals, x, tol, max_iter):
             for k in range(ptr[r], ptr[r + 1]):
                 s += vals[k] * x[cols[k]]
             y[r] = s
-        new = np.sqrt(_dot(y, y))
+        new = np.sqrt(ordered_dot(y, y))
         if new == 0.0:
             return 0.0
         for r in range(n):

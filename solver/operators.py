@@ -442,7 +442,8 @@ def collisions(ptr, idx, kind, side, x, y, u, v, distance, restitution, cut_x, c
 
 
 @njit
-def body_collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution, rigid):
+def body_collisions(ptr, idx, kind, side, mass, x, y, u, v, distance, restitution, rigid, cut_x, cut_top, wall_nx,
+                    wall_ny, caught_as_wall, max_sweeps=16):
     """The collision model between fluid particles and a rigid body, after the body's projection.
 
     ``rigid = [c_x, c_y, T_x, T_y, omega, M, I]``: centre, velocity, angular velocity, mass and moment
@@ -458,38 +459,78 @@ def body_collisions(ptr, idx, kind, mass, x, y, u, v, distance, restitution, rig
     which conserves linear and angular momentum and keeps the body rigid (Baraff 1989 for the impulse).
     Judged against the rigid velocities, not the particle velocities before the projection: a water
     particle resting on a turning body otherwise creeps into it by a few thousandths of d0 per step
-    (scene C, beta 1.0, d0 = 0.005 diverged so at 1.41 s). Updates ``rigid`` in place, not ``u, v``
-    of the body particles; serial, hence deterministic. Returns the number of collisions.
+    (scene C, beta 1.0, d0 = 0.005 diverged so at 1.41 s).
+
+    With ``caught_as_wall`` (``numerics.caught_particle = wall``, the default), a fluid particle the body pushes
+    towards a wall it touches (a wall contact of :func:`collisions` with normal ``n_w``, ``n . n_w < 0``)
+    is caught: it cannot give way, so it acts as part of the wall. The body takes the impulse of a
+    contact with an immovable point, ``J = -(1 + e) v_n / (1/M + (q_j x n)^2 / I)``, and the particle
+    keeps its velocity (the wall collisions have left it not approaching the wall, and free to leave
+    along the gap). Further sweeps with e = 0 resolve the caught contacts again until none approaches
+    (another particle's impulse may have turned the body back onto one). Without it (``free``) the
+    particle takes its share of the impulse, towards the wall, and a body pressed against a wall can
+    push it through (scene C, 0.52 m tank, beta 1.0, d0 = 0.005, at 7.15 s).
+
+    Updates ``rigid`` in place, not ``u, v`` of the body particles; serial, hence deterministic.
+    Returns the number of collisions and the number of caught-particle corrections.
     """
     d2 = distance * distance
     cx, cy, inv_mass, inv_inertia = rigid[0], rigid[1], 1.0 / rigid[5], 1.0 / rigid[6]
     hits = 0
-    for i in range(kind.size):
-        if kind[i] != FLUID:
+    caught_hits = 0
+    for sweep in range(max_sweeps):
+        e = restitution if sweep == 0 else 0.0
+        caught_approaching = False
+        for i in range(kind.size):
+            if kind[i] != FLUID:
+                continue
+            for k in range(ptr[i], ptr[i + 1]):
+                j = idx[k]
+                if kind[j] != BODY:
+                    continue
+                nx, ny, close = _contact_normal(i, j, x, y, d2)
+                if not close:
+                    continue
+                caught = caught_as_wall and _pushed_onto_wall(i, nx, ny, ptr, idx, kind, side, x, y, d2, cut_x,
+                                                              cut_top, wall_nx, wall_ny)
+                if sweep > 0 and not caught:
+                    continue
+                qx = x[j] - cx
+                qy = y[j] - cy
+                uj = rigid[2] - rigid[4] * qy
+                vj = rigid[3] + rigid[4] * qx
+                vn = (u[i] - uj) * nx + (v[i] - vj) * ny
+                if vn >= 0.0:
+                    continue
+                q_cross_n = qx * ny - qy * nx
+                if caught:
+                    impulse = -(1.0 + e) * vn / (inv_mass + q_cross_n * q_cross_n * inv_inertia)
+                    caught_hits += 1
+                    caught_approaching = True
+                else:
+                    impulse = -(1.0 + e) * vn / (1.0 / mass[i] + inv_mass + q_cross_n * q_cross_n * inv_inertia)
+                    u[i] += impulse / mass[i] * nx
+                    v[i] += impulse / mass[i] * ny
+                rigid[2] -= impulse * inv_mass * nx
+                rigid[3] -= impulse * inv_mass * ny
+                rigid[4] -= impulse * q_cross_n * inv_inertia
+                hits += 1
+        if not caught_approaching:
+            break
+    return hits, caught_hits
+
+
+@njit
+def _pushed_onto_wall(i, nx, ny, ptr, idx, kind, side, x, y, d2, cut_x, cut_top, wall_nx, wall_ny):
+    """Whether fluid particle ``i`` touches a wall particle (as :func:`collisions` sees it) whose contact
+    normal ``n_w`` opposes ``n``, the direction a body contact pushes it: ``n . n_w < 0``."""
+    for k in range(ptr[i], ptr[i + 1]):
+        if not _near_wall(i, idx[k], kind, x, y, d2):
             continue
-        for k in range(ptr[i], ptr[i + 1]):
-            j = idx[k]
-            if kind[j] != BODY:
-                continue
-            nx, ny, close = _contact_normal(i, j, x, y, d2)
-            if not close:
-                continue
-            qx = x[j] - cx
-            qy = y[j] - cy
-            uj = rigid[2] - rigid[4] * qy
-            vj = rigid[3] + rigid[4] * qx
-            vn = (u[i] - uj) * nx + (v[i] - vj) * ny
-            if vn >= 0.0:
-                continue
-            q_cross_n = qx * ny - qy * nx
-            impulse = -(1.0 + restitution) * vn / (1.0 / mass[i] + inv_mass + q_cross_n * q_cross_n * inv_inertia)
-            u[i] += impulse / mass[i] * nx
-            v[i] += impulse / mass[i] * ny
-            rigid[2] -= impulse * inv_mass * nx
-            rigid[3] -= impulse * inv_mass * ny
-            rigid[4] -= impulse * q_cross_n * inv_inertia
-            hits += 1
-    return hits
+        wx, wy, close = _wall_contact(i, idx[k], kind, side, x, y, d2, cut_x, cut_top, wall_nx, wall_ny)
+        if close and nx * wx + ny * wy < 0.0:
+            return True
+    return False
 
 
 @njit

@@ -14,18 +14,21 @@ its shape never drifts.
 """
 import numpy as np
 
+from .jit import ordered_dot
+
 
 class RigidBody:
     def __init__(self, x, y, mass):
         self.mass = mass.copy()
         self.total_mass = float(mass.sum())
-        self.center = np.array([np.dot(mass, x), np.dot(mass, y)]) / self.total_mass
+        self.center = np.array([ordered_dot(mass, x), ordered_dot(mass, y)]) / self.total_mass
         self.offset_x = x - self.center[0]  # body-frame offsets at theta = 0
         self.offset_y = y - self.center[1]
-        self.inertia = float(np.dot(mass, self.offset_x**2 + self.offset_y**2))
+        self.inertia = float(ordered_dot(mass, self.offset_x**2 + self.offset_y**2))
         self.angle = 0.0
         self.velocity = np.zeros(2)
         self.omega = 0.0
+        self.caught_contacts = 0  # numerics.caught_particle = wall: corrections since the start
 
     def offsets(self):
         c, s = np.cos(self.angle), np.sin(self.angle)
@@ -34,8 +37,8 @@ class RigidBody:
     def project(self, u, v):
         """Set T and omega to the momentum and angular momentum of the particle velocities ``(u, v)``."""
         qx, qy = self.offsets()
-        self.velocity = np.array([np.dot(self.mass, u), np.dot(self.mass, v)]) / self.total_mass
-        self.omega = float(np.dot(self.mass, qx * v - qy * u)) / self.inertia
+        self.velocity = np.array([ordered_dot(self.mass, u), ordered_dot(self.mass, v)]) / self.total_mass
+        self.omega = float(ordered_dot(self.mass, qx * v - qy * u)) / self.inertia
 
     def particle_velocities(self):
         """``u_k = T + omega e_z x q_k`` of every body particle."""
@@ -60,4 +63,5 @@ class RigidBody:
 
     def state(self):
         return {"x": self.center[0], "y": self.center[1], "angle": self.angle,
-                "u": self.velocity[0], "v": self.velocity[1], "omega": self.omega}
+                "u": self.velocity[0], "v": self.velocity[1], "omega": self.omega,
+                "caught_contacts": self.caught_contacts}

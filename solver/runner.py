@@ -36,7 +36,9 @@ SAME_TIME = 1e-9  # s: output times closer than this are one time
 #: the body's output variables ``body_<key>``: units and long name
 BODY_VARIABLES = {"x": ("m", "body centre x"), "y": ("m", "body centre y"), "angle": ("rad", "body angle"),
                   "u": ("m s-1", "body velocity x"), "v": ("m s-1", "body velocity y"),
-                  "omega": ("rad s-1", "body angular velocity")}
+                  "omega": ("rad s-1", "body angular velocity"),
+                  "caught_contacts": ("1", "corrections of fluid particles caught between the body and a wall since the "
+                                           "start (numerics.caught_particle = wall; 0 with free)")}
 LOG_REFRESH_S = 30.0  # s of wall time between progress-bar redraws when stderr is not a terminal
 
 

@@ -24,7 +24,7 @@ from . import ppe
 from .excitation import Excitation
 from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, lattice_kernel_sum, smoothing_length,
                        reflect_normals, wall_face_points, wall_normals)
-from .jit import unsigned
+from .jit import ordered_dot, unsigned
 from .kernels import w
 from .linsolve import make_solver
 from .neighbours import bin_particles, find_neighbours
@@ -248,8 +248,11 @@ class Simulation:
             self.body.project(pa.u[self.body_mask], pa.v[self.body_mask])
             if contact > 0:
                 state = self.body.contact_state()
-                n_collisions += body_collisions(ptr, idx, pa.kind, pa.mass, pa.x, pa.y, pa.u, pa.v, contact,
-                                                num["collision_restitution"], state)
+                hits, caught = body_collisions(ptr, idx, pa.kind, pa.side, pa.mass, pa.x, pa.y, pa.u, pa.v, contact,
+                                               num["collision_restitution"], state, *self.cut, *self.collision_normals,
+                                               num["caught_particle"] == "wall")
+                n_collisions += hits
+                self.body.caught_contacts += caught
                 n_collisions += body_wall_collisions(ptr, idx, pa.kind, pa.side, pa.x, pa.y, contact,
                                                      num["collision_restitution"], state, *self.cut,
                                                      *self.collision_normals)
@@ -257,7 +260,7 @@ class Simulation:
             pa.u[self.body_mask], pa.v[self.body_mask] = self.body.particle_velocities()
         interior = self.fluid & ~surface
         div_new = self._divergence(ptr, idx, wij, gx, gy, pa.u, pa.v, ratio)
-        self.tank_work += dt * g_eff[0] * float(np.dot(pa.mass[self.mobile], pa.u[self.mobile]))
+        self.tank_work += dt * g_eff[0] * ordered_dot(pa.mass[self.mobile], pa.u[self.mobile])
         pa.x[self.fluid] += dt * pa.u[self.fluid]
         pa.y[self.fluid] += dt * pa.v[self.fluid]
         if num["shifting_coefficient"] > 0:

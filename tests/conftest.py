@@ -38,7 +38,7 @@ def dam_break_run(scene_file, d0, end_time, *overrides):
     the earlier measurements had 2.565, while jacobi_pcg gave the same three arrivals to the digit on
     both, 2.572 / 2.652 / 2.890, at the same cost, 149 s. The cause, shown on one machine by forcing
     OpenBLAS's kernels: pyamg's spectral radius estimates ran in OpenBLAS; see test_operators.py's
-    test_amg_pcg_gives_the_same_bits_with_every_blas_kernel.)"""
+    test_a_run_gives_the_same_bits_with_every_blas_kernel.)"""
     from solver import load_scene, run
 
     scene = load_scene(SCENES / scene_file,

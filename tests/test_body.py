@@ -78,11 +78,46 @@ def test_body_collision_is_a_rigid_contact():
 
     before, vn0 = momenta(rigid), normal_velocity(rigid)
     assert vn0 < 0
-    hits = body_collisions(ptr, idx, kind, mass, x, y, u, v, 0.75 * d0, e, rigid)
-    assert hits == 1
+    hits, caught = body_collisions(ptr, idx, kind, np.zeros(6, np.int8), mass, x, y, u, v, 0.75 * d0, e, rigid,
+                                   np.nan, np.nan, *PAIR, True)
+    assert (hits, caught) == (1, 0)  # no wall: the particle is free under either setting
     assert normal_velocity(rigid) == pytest.approx(-e * vn0, rel=1e-12)
     np.testing.assert_allclose(momenta(rigid), before, rtol=0, atol=1e-15)
     assert u[:5].tolist() == [0.0] * 5  # the body's particles take their velocity from the rigid state
+
+
+@pytest.mark.parametrize("caught_particle", ["free", "wall"])
+def test_a_particle_caught_between_body_and_wall(caught_particle):
+    """A body moving right at 0.5 m/s onto a water particle that touches the right wall (0.6 d0 from the
+    body's end particle, 0.6 d0 from a wall particle beyond it), the particle at rest after the wall
+    collisions. ``free``: the particle takes its share of the impulse and moves on into the wall.
+    ``wall``: it cannot give way; the body takes the impulse of a contact with an immovable point
+    (its approach reversed to -e times, T_x = -e 0.5 for a contact through the centre line), and the
+    particle keeps its velocity, so nothing pushes it through the wall."""
+    from solver.particles import WALL
+
+    d0, e = 0.01, 0.2
+    bx = np.array([-2.0, -1.0, 0.0, 1.0, 2.0]) * d0 + 0.3
+    x = np.append(bx, [bx[-1] + 0.6 * d0, bx[-1] + 1.2 * d0])
+    y = np.full(7, 0.2)
+    kind = np.array([BODY] * 5 + [FLUID, WALL], np.int8)
+    mass = np.array([2.0] * 5 + [1.0, 1.0])
+    u, v = np.zeros(7), np.zeros(7)
+    ptr = np.array([0, 0, 0, 0, 0, 0, 2, 2])  # the water particle's neighbours: the end particle and the wall
+    idx = np.array([4, 6])
+    M, I = 10.0, float(np.sum(2.0 * (bx - 0.3) ** 2))
+    rigid = np.array([0.3, 0.2, 0.5, 0.0, 0.0, M, I])
+    hits, caught = body_collisions(ptr, idx, kind, np.zeros(7, np.int8), mass, x, y, u, v, 0.75 * d0, e, rigid,
+                                   np.nan, np.nan, *PAIR, caught_particle == "wall")
+    if caught_particle == "free":
+        assert (hits, caught) == (1, 0)
+        assert u[5] == pytest.approx((1 + e) * 0.5 / (1 + 1 / M), rel=1e-12)  # into the wall
+        assert rigid[2] + u[5] / M == pytest.approx(0.5, rel=1e-12)  # momentum kept
+    else:
+        assert (hits, caught) == (1, 1)
+        assert u[5] == 0.0 and v[5] == 0.0
+        assert rigid[2] == pytest.approx(-e * 0.5, rel=1e-12)
+        assert rigid[3] == 0.0 and rigid[4] == 0.0
 
 
 def test_body_wall_collision_is_a_rigid_contact():

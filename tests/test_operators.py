@@ -288,14 +288,14 @@ def test_semidefinite_inverse_is_the_inverse_and_exactly_symmetric():
     assert np.linalg.eigvalsh(g).min() > -1e-10
 
 
-_AMG_RUN = """
+_BLAS_RUN = """
 import hashlib, sys
 from solver.config import load_scene
 from solver.simulation import Simulation
-sim = Simulation(load_scene(sys.argv[1], overrides=["numerics.d0=0.02", "numerics.linear_solver=amg_pcg"]))
+sim = Simulation(load_scene(sys.argv[1], overrides=["numerics.d0=0.02", *sys.argv[2:]]))
 for _ in range(20):
     sim.step(1.0)
-print(hashlib.sha1(sim.particles.p.tobytes() + sim.particles.x.tobytes()).hexdigest())
+print(hashlib.sha1(sim.particles.p.tobytes() + sim.particles.x.tobytes() + sim.particles.u.tobytes()).hexdigest())
 """
 
 
@@ -309,17 +309,21 @@ def _cpu_flags():
 
 @pytest.mark.skipif(platform.machine() != "x86_64" or "avx" not in _cpu_flags(),
                     reason="OpenBLAS's x86-64 kernels are chosen by OPENBLAS_CORETYPE")
-def test_amg_pcg_gives_the_same_bits_with_every_blas_kernel():
+@pytest.mark.parametrize("scene_file, overrides", [("dambreak_lobovsky.yaml", ["numerics.linear_solver=amg_pcg"]),
+                                                   ("C_floating_body.yaml", ["body.density_ratio=1.0"])],
+                         ids=["amg_pcg", "rigid_body"])
+def test_a_run_gives_the_same_bits_with_every_blas_kernel(scene_file, overrides):
     """OpenBLAS picks its kernels for the CPU; forcing two of them (SSE and AVX) stands in for two
-    machines. Before pyamg's spectral radius estimates and the coarse inverse were taken out of BLAS and
-    LAPACK (solver.linsolve.spectral_radius, semidefinite_inverse) these 20 steps gave different bits;
-    the step itself makes no BLAS call that feeds back into the flow."""
-    scene = Path(__file__).resolve().parents[1] / "config" / "scenes" / "dambreak_lobovsky.yaml"
+    machines. These 20 steps gave different bits before pyamg's spectral radius estimates and the coarse
+    inverse were taken out of BLAS and LAPACK (solver.linsolve.spectral_radius, semidefinite_inverse),
+    and, for a scene with a body, before the body's momenta were summed in numba instead of by
+    ``np.dot`` (solver.jit.ordered_dot); the step makes no other BLAS call that feeds back into the flow."""
+    scene = Path(__file__).resolve().parents[1] / "config" / "scenes" / scene_file
     digests = set()
     for kernel in ("Nehalem", "Sandybridge"):
         env = dict(os.environ, OPENBLAS_CORETYPE=kernel, NUMBA_NUM_THREADS="1")
-        out = subprocess.run([sys.executable, "-c", _AMG_RUN, str(scene)], env=env, capture_output=True, text=True,
-                             check=True)
+        out = subprocess.run([sys.executable, "-c", _BLAS_RUN, str(scene), *overrides], env=env, capture_output=True,
+                             text=True, check=True)
         digests.add(out.stdout.split()[-1])
     assert len(digests) == 1
 

@@ -151,6 +151,10 @@ properties:
         enum: [pair, wall]
         default: pair
         description: "Direction along which a particle's or a body's approach to a wall particle is removed: pair, the line from the dummy to the particle (Koshizuka's particle-particle contact; over the dummy lattice's bumps it also takes tangential velocity off a particle sliding along a wall, a friction of the lattice, see README); wall, the normal of the wall face the dummy stands behind (as on a flat wall, without the lattice's friction; the viscous no-slip stays, and the baffle's convex top corners and the water-body contacts keep the pair line; beyond the paper)."
+      caught_particle:
+        enum: [free, wall]
+        default: wall
+        description: "A fluid particle that a body pushes towards a wall it touches (in a gap too narrow for it): wall, it acts as part of the wall, the body takes the whole impulse of the contact and the particle keeps its velocity; free, it takes its share of the impulse like any other fluid particle, towards the wall, and a body pressed against a wall can push it through (solver.operators.body_collisions). Not in the paper, which is silent on contacts. Used only in a scene with a body."
       max_energy_gain: {type: number, exclusiveMinimum: 0, default: 0.1, description: "A run whose mechanical energy exceeds its start value plus the tank's work by more than this times M g d (fluid mass, gravity, fill depth) is stopped as diverged: energy growing without input."}
       max_density_error: {type: number, exclusiveMinimum: 0, default: 0.5, description: "A run whose largest |rho_i / rho0 - 1| over non-surface fluid exceeds this is stopped as diverged."}
   probes:

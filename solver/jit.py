@@ -32,7 +32,8 @@ def njit(*args, **kwargs):
 def ordered_dot(a, b):
     """``sum_k a_k b_k`` summed in index order, so the same bits on every CPU. ``np.dot`` of two vectors
     calls BLAS, whose kernel (and so its summation order) OpenBLAS picks for the CPU: the rigid body's
-    momenta taken with it made scene C another run on every machine (tests/test_body.py)."""
+    momenta taken with it made scene C another run on every machine
+    (tests/test_operators.py, test_a_run_gives_the_same_bits_with_every_blas_kernel)."""
     s = 0.0
     for k in range(a.size):
         s += a[k] * b[k]

@@ -503,12 +503,12 @@ def body_collisions(ptr, idx, kind, side, mass, x, y, u, v, distance, restitutio
                 if vn >= 0.0:
                     continue
                 q_cross_n = qx * ny - qy * nx
+                inv_mass_i = 0.0 if caught else 1.0 / mass[i]  # a caught particle is immovable
+                impulse = -(1.0 + e) * vn / (inv_mass_i + inv_mass + q_cross_n * q_cross_n * inv_inertia)
                 if caught:
-                    impulse = -(1.0 + e) * vn / (inv_mass + q_cross_n * q_cross_n * inv_inertia)
                     caught_hits += 1
                     caught_approaching = True
                 else:
-                    impulse = -(1.0 + e) * vn / (1.0 / mass[i] + inv_mass + q_cross_n * q_cross_n * inv_inertia)
                     u[i] += impulse / mass[i] * nx
                     v[i] += impulse / mass[i] * ny
                 rigid[2] -= impulse * inv_mass * nx

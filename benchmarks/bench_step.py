@@ -1,4 +1,4 @@
-"""Throughput of the ISPH step on the 0.6 m x 0.6 m tank filled to 0.3 m (issue 2's benchmark).
+"""Throughput of the ISPH step on the 0.6 m x 0.6 m tank filled to 0.3 m (the project's step benchmark).
 
 Runs scene E (sway-excited) for a fixed number of steps after a warm-up (which also compiles),
 and prints particles, particle-steps per second, pressure-solver iterations per step and the time

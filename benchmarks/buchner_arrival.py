@@ -1,4 +1,4 @@
-"""Impact arrival at Buchner's sensors P1 and P2 (issue 3), for the paper's wall condition and beyond.
+"""Impact arrival at Buchner's sensors P1 and P2 (criterion: within 10 %), for the paper's wall condition and beyond.
 
 Runs config/scenes/dambreak_buchner.yaml (H = 0.6 m column, 1.9 s) once per wall condition and prints,
 per sensor, the arrival t sqrt(g/H) against the experiment's (Buchner 2002 as in Marrone et al. 2011):

@@ -1,4 +1,4 @@
-"""Impact arrival at Lobovsky's sensors 1, 3 and 4 (issue 3) over resolution and wall condition.
+"""Impact arrival at Lobovsky's sensors 1, 3 and 4 (criterion: within 10 %) over resolution and wall condition.
 
 Runs config/scenes/dambreak_lobovsky.yaml (H300, to t sqrt(g/H) = 4, the first impact) once per
 (d0, wall condition) and prints, per sensor, the arrival t sqrt(g/H) against the experiment's: the

@@ -1,4 +1,4 @@
-"""The still tank's criteria (issue 2) for the paper's scheme and for the options beyond it.
+"""The still tank's criteria (the README's verification table) for the paper's scheme and for the options beyond it.
 
 Runs config/scenes/hydrostatic.yaml (0.6 m x 0.3 m water, 2 s) once per variant and prints the
 criteria: wall pressure at the bottom and at mid-depth against rho0 g (d - y) (mean over the last 0.5 s,

@@ -13,8 +13,6 @@ harmonic average reproduces the hydrostatic field only where a dummy's support i
 import argparse
 import unittest.mock
 
-import numpy as np
-
 from solver import load_scene, ppe, run
 from solver.simulation import Simulation
 

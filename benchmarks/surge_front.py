@@ -1,9 +1,9 @@
-"""Dam-break surge front against Koshizuka & Oka (1996) and Martin & Moyce (1952) (issues 2 and 3).
+"""Dam-break surge front against Koshizuka & Oka (1996) and Martin & Moyce (1952) (the project's front criterion).
 
 Runs config/scenes/dambreak_koshizuka.yaml (column L = 0.146 m, aspect 2) once per (d0 as a fraction
 L/n, wall condition), its front gauge sampled every 5 ms to T = t sqrt(2g/L) = 2.9 (the same front as
 particle snapshots at those times give, tests/test_validation_scenes.py), and prints the error at
-every experimental time point with T <= 2.5 (the issues' criterion: within 10 %, no time shift), for
+every experimental time point with T <= 2.5 (the project's criterion: within 10 %, no time shift), for
 K&O's experiment and, the same run scaled by its column width, for Martin & Moyce's two series with the
 same column aspect (n^2 = 2).
 

@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from .kernels import SUPPORT_RADIUS_OVER_H
 from .particles import BODY, FLUID, WALL, Particles
 
 
@@ -21,7 +22,7 @@ def dummy_layers(scene):
     num = scene["numerics"]
     if num["dummy_layers"] is not None:
         return num["dummy_layers"]
-    return math.ceil(3.0 * num["h_over_d0"] - 1e-9)
+    return math.ceil(SUPPORT_RADIUS_OVER_H * num["h_over_d0"] - 1e-9)
 
 
 def _lattice(x0, x1, y0, y1, d0):
@@ -76,7 +77,7 @@ def build_particles(scene):
     wx, wy = _lattice(0.0, width, 0.0, height, d0)
     a = fluid["initial_surface_amplitude"]
     surface = fluid["fill_depth"] + a * np.cos(np.pi * wx / length)
-    keep = wy < surface
+    keep = (wy < surface) & (wx < length) & (wy < height)  # a wall owns a lattice line on x = L or y = H
     wx, wy = wx[keep], wy[keep]
 
     tx, ty = _lattice(-n * d0, length + n * d0, -n * d0, height + n * d0, d0)
@@ -86,7 +87,7 @@ def build_particles(scene):
     baffle = scene["baffle"]
     ghost_side = np.empty(0, np.int8)
     if baffle is not None:
-        gx, gy, ghost_side, (left, right, top) = baffle_ghosts(baffle, wx, wy, d0, n)
+        gx, gy, ghost_side, (left, right, top) = baffle_ghosts(baffle, d0, n)
         keep = ~((wx > left) & (wx < right) & (wy < top))
         wx, wy = wx[keep], wy[keep]
         under = (tx > left) & (tx < right) & (ty < 0.0)  # each face's stack brings its own floor there
@@ -122,7 +123,7 @@ def baffle_faces(baffle, d0):
     return i[0] * d0, (i[-1] + 1) * d0, rows * d0
 
 
-def baffle_ghosts(baffle, wx, wy, d0, layers):
+def baffle_ghosts(baffle, d0, layers):
     """Dummy particles of a bottom-mounted baffle: ``layers`` columns behind each face.
 
     Behind a thin baffle the two stacks overlap; each is tagged with its face (``side`` -1 or +1) and
@@ -155,7 +156,7 @@ def lattice_kernel_sum(d0, h):
     """``sum_j W(r_ij)`` over a complete square lattice: the reference number density ``sigma_0``."""
     from .kernels import w
 
-    m = int(math.ceil(3.0 * h / d0)) + 1
+    m = int(math.ceil(SUPPORT_RADIUS_OVER_H * h / d0)) + 1
     k = np.arange(-m, m + 1) * d0
     gx, gy = np.meshgrid(k, k)
     return float(sum(w(r, h) for r in np.hypot(gx, gy).ravel()))

@@ -1,7 +1,7 @@
 """Linear solvers for the pressure equation ``A p = b`` (A symmetric positive definite, CSR).
 
 All solvers share one call, ``solver.solve(rowptr, cols, vals, b, x0) -> SolveResult`` and stop on the
-relative residual ``||b - A x||_2 <= tol ||b||_2``:
+relative residual ``||b - A x||_2 <= tol ||b||_2`` (``direct``: ``<= max(tol, 1e-8)``):
 
 - ``jacobi_pcg``: the paper's conjugate gradients with diagonal (Jacobi) preconditioning, in numba,
   warm-started from the previous pressure (Saad 2003, Iterative Methods, algorithm 9.1).
@@ -556,7 +556,10 @@ class AmgPCG:
 
 
 class Direct:
-    """Sparse LU factorisation (scipy ``splu``)."""
+    """Sparse LU factorisation (scipy ``splu``); ``max_iter`` has no meaning for it and is ignored.
+
+    The solve counts as converged when its relative residual is at most ``max(tol, 1e-8)``.
+    """
 
     name = "direct"
     checkpointed = ()

@@ -10,7 +10,7 @@ import numba
 import numpy as np
 
 from .jit import njit, parallel_njit
-from .kernels import w, w_and_dw_dr
+from .kernels import SUPPORT_RADIUS_OVER_H, w, w_and_dw_dr
 from .particles import BODY, FLUID, WALL
 
 
@@ -44,7 +44,7 @@ def _baffle_blocks(i, j, x, y, side, cut_x, cut_top):
 
 
 @parallel_njit
-def pair_quantities(ptr, idx, x, y, h, eta2, kind, side, cut_x, cut_top):
+def pair_quantities(ptr, idx, x, y, h, eta2, side, cut_x, cut_top):
     """Kernel value, gradient and Laplacian weight of every neighbour pair.
 
     Returns ``(wij, gx, gy, lapf)`` with ``grad_i W_ij = (r_ij / r) dW/dr`` and
@@ -90,7 +90,8 @@ def pair_quantities(ptr, idx, x, y, h, eta2, kind, side, cut_x, cut_top):
 
 @parallel_njit
 def kernel_sum(ptr, wij):
-    """``sigma_i = sum_j W_ij`` (self included): the number density; ``rho_i = rho0 V sigma_i``."""
+    """``sigma_i = sum_j W_ij`` (self included): the number density; ``rho_i = rho0 sigma_i / sigma_0``
+    with ``sigma_0`` the sum over a complete lattice (:func:`solver.geometry.lattice_kernel_sum`)."""
     n = ptr.size - 1
     sigma = np.empty(n)
     for i in numba.prange(n):
@@ -127,8 +128,8 @@ def viscous_predictor(ptr, idx, lapf, kind, u, v, volume, nu, dt, body_ax, body_
 
 
 @parallel_njit
-def divergence(ptr, idx, gx, gy, u, v, volume, density_ratio):
-    """``<div u>_i = (rho0 / rho_i) V sum_j (u_j - u_i) . grad_i W_ij``; ``density_ratio = rho_i / rho0``."""
+def divergence(ptr, idx, gx, gy, u, v, volume, rho_over_rho0):
+    """``<div u>_i = (rho0 / rho_i) V sum_j (u_j - u_i) . grad_i W_ij``; ``rho_over_rho0 = rho_i / rho0``."""
     n = u.size
     div = np.empty(n)
     for i in numba.prange(n):
@@ -136,7 +137,7 @@ def divergence(ptr, idx, gx, gy, u, v, volume, density_ratio):
         for k in range(ptr[i], ptr[i + 1]):
             j = idx[k]
             s += (u[j] - u[i]) * gx[k] + (v[j] - v[i]) * gy[k]
-        div[i] = volume * s / density_ratio[i]
+        div[i] = volume * s / rho_over_rho0[i]
     return div
 
 
@@ -270,7 +271,7 @@ def interpolate(qx, qy, x, y, values, include, h, volume, ncx, ncy, box, cell_si
     nq = qx.size
     f = np.zeros(nq)
     completeness = np.zeros(nq)
-    radius = 3.0 * h
+    radius = SUPPORT_RADIUS_OVER_H * h
     has_cut = np.isfinite(cut_x)
     for a in numba.prange(nq):
         cx = min(max(int((qx[a] - box[0]) / cell_size), 0), ncx - 1)

@@ -111,6 +111,6 @@ def assemble(ptr, idx, lapf, role, rhs_type, source, volume, x, y, rho0, g_eff, 
     return rowptr, cols, vals, b, unknowns
 
 
-def source_term(div_ustar, density_ratio, rho0, dt, alpha, divergence_weight):
+def source_term(div_ustar, rho_over_rho0, rho0, dt, alpha, divergence_weight):
     """``b_i = -(w_div rho0 <div u*>_i / dt + alpha rho0 (1 - rho_i/rho0) / dt^2)`` (right side of A = -lap)."""
-    return -(divergence_weight * rho0 * div_ustar / dt + alpha * rho0 * (1.0 - density_ratio) / dt**2)
+    return -(divergence_weight * rho0 * div_ustar / dt + alpha * rho0 * (1.0 - rho_over_rho0) / dt**2)

@@ -20,6 +20,7 @@
 import numpy as np
 
 from .geometry import baffle_cut
+from .kernels import SUPPORT_RADIUS_OVER_H
 from .neighbours import bin_particles
 from .operators import interpolate
 from .particles import FLUID
@@ -46,10 +47,10 @@ class Probes:
     def sample(self, particles, box):
         """``(pressure, completeness, elevation, front)`` arrays for the current particle state."""
         x, y = particles.x, particles.y
-        ncx, ncy, _, cell_start, cell_particles = bin_particles(x, y, box, 3.0 * self.h)
+        ncx, ncy, _, cell_start, cell_particles = bin_particles(x, y, box, SUPPORT_RADIUS_OVER_H * self.h)
         everyone = np.ones(x.size, np.bool_)
         fluid = particles.kind == FLUID
-        grid = (ncx, ncy, box, 3.0 * self.h, cell_start, cell_particles, particles.side, *self.cut)
+        grid = (ncx, ncy, box, SUPPORT_RADIUS_OVER_H * self.h, cell_start, cell_particles, particles.side, *self.cut)
         pressure, _ = interpolate(self.px, self.py, x, y, particles.p, everyone, self.h, self.volume, *grid)
         _, completeness = interpolate(self.px, self.py, x, y, particles.p, fluid, self.h, self.volume, *grid)
         pressure[completeness < self.dry_below] = 0.0

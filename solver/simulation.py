@@ -3,7 +3,8 @@
 One step ``n -> n+1``:
 
 1. neighbours and summation density ``rho_i = rho0 sigma_i / sigma_0`` at ``r^n``
-   (``sigma_0``: the kernel sum of a complete lattice), free-surface flags ``rho_i < beta rho0``;
+   (``sigma_0``: the kernel sum of a complete lattice), free-surface flags
+   ``rho_i < numerics.free_surface_threshold rho0``;
 2. predictor ``u* = u^n + dt (nu <lap u> + g - X''(t) e_x)`` (tank frame, ``t`` at mid-step);
 3. pressure Poisson equation with density-invariance relaxation (:mod:`solver.ppe`), solved by the
    configured linear solver warm-started from ``p^n``;
@@ -12,8 +13,9 @@ One step ``n -> n+1``:
    collisions against the rigid motion (:func:`solver.operators.body_collisions`);
 5. positions ``r^{n+1} = r^n + dt u^{n+1}`` (rigid motion for the body).
 
-The time step is ``dt = min(C h / u_max, dt_max, F sqrt(h / |g_eff|), V h^2 / nu)``, shortened evenly
-so that every output time is hit exactly.
+The time step is ``dt = min(C h / u_max, dt_max, F sqrt(h / g_max), V h^2 / nu)``, with
+``g_max = sqrt(g^2 + max |X''|^2)`` the largest body force over the whole excitation (a constant bound,
+not the current ``|g_eff|``), shortened evenly so that every output time is hit exactly.
 """
 import math
 import time as wallclock
@@ -25,7 +27,7 @@ from .excitation import Excitation
 from .geometry import (baffle_cut, baffle_faces, build_particles, dummy_layers, lattice_kernel_sum, smoothing_length,
                        reflect_normals, wall_face_points, wall_normals)
 from .jit import ordered_dot, unsigned
-from .kernels import w
+from .kernels import SUPPORT_RADIUS_OVER_H, w
 from .linsolve import make_solver
 from .neighbours import bin_particles, find_neighbours
 from .operators import (body_collisions, body_wall_collisions, collisions, divergence, interpolate, kernel_sum, pair_quantities,
@@ -65,7 +67,7 @@ class Simulation:
         num = scene["numerics"]
         self.d0 = num["d0"]
         self.h = smoothing_length(scene)
-        self.radius = 3.0 * self.h
+        self.radius = SUPPORT_RADIUS_OVER_H * self.h
         self.volume = self.d0**2
         self.eta2 = num["eta2_over_h2"] * self.h**2
         self.rho0 = scene["fluid"]["rho0"]
@@ -115,7 +117,6 @@ class Simulation:
         self.tank_work = 0.0
         self.energy0 = self.mechanical_energy()
         self.energy_scale = float(np.sum(pa.mass[self.fluid])) * self.gravity * scene["fluid"]["fill_depth"]
-        self.density_ratio = np.ones(pa.n)
         self.last = {}
         self._ustar = np.zeros(pa.n)
         self._vstar = np.zeros(pa.n)
@@ -203,11 +204,10 @@ class Simulation:
         clock = wallclock.perf_counter()
         self._check_finite()
         ptr, idx = self.neighbours()
-        wij, gx, gy, lapf = pair_quantities(ptr, idx, pa.x, pa.y, self.h, self.eta2, pa.kind, pa.side, *self.cut)
+        wij, gx, gy, lapf = pair_quantities(ptr, idx, pa.x, pa.y, self.h, self.eta2, pa.side, *self.cut)
         clock = self._tick("neighbours", clock)
 
         ratio = self.number_density(ptr, wij) / self.sigma0
-        self.density_ratio = ratio
         dt = self.time_step(t_target)
         g_eff = self.body_force(self.t + 0.5 * dt)
         viscous_predictor(ptr, idx, lapf, pa.kind, pa.u, pa.v, self.volume, self.nu, dt,
@@ -337,8 +337,7 @@ class Simulation:
         if wall.size:
             x, y = pa.x[wall], pa.y[wall]
             ptr, idx = find_neighbours(x, y, self.radius, self.box)
-            wij = pair_quantities(unsigned(ptr), idx, x, y, self.h, self.eta2, pa.kind[wall], pa.side[wall],
-                                  *self.cut)[0]
+            wij = pair_quantities(unsigned(ptr), idx, x, y, self.h, self.eta2, pa.side[wall], *self.cut)[0]
             sigma[wall] = kernel_sum(unsigned(ptr), wij)
         return sigma
 
@@ -347,7 +346,7 @@ class Simulation:
         is that of the positions it starts from; this is the one after its move, for snapshots."""
         pa = self.particles
         ptr, idx = self.neighbours()
-        wij = pair_quantities(ptr, idx, pa.x, pa.y, self.h, self.eta2, pa.kind, pa.side, *self.cut)[0]
+        wij = pair_quantities(ptr, idx, pa.x, pa.y, self.h, self.eta2, pa.side, *self.cut)[0]
         return self.rho0 * self.number_density(ptr, wij) / self.sigma0
 
     def pressure_roles(self, ptr, idx, surface):
@@ -392,7 +391,7 @@ class Simulation:
         return p_fixed
 
     def dry_walls(self, active, threshold):
-        """Active dummies whose wall face has less than ``threshold`` of a kernel of water beside it.
+        """Active dummies whose wall face has less than ``threshold`` of a kernel of water or body beside it.
 
         A wet face has half a kernel of water beside it (0.5); above the water line the fraction falls
         to 0. Such dummies stand behind air and get p = 0, like the free surface they continue.

@@ -24,7 +24,7 @@ def baffle_tank():
 
     pa = sim.particles
     ptr, idx = find_neighbours(pa.x, pa.y, sim.radius, sim.box)
-    wij = pair_quantities(ptr, idx, pa.x, pa.y, sim.h, sim.eta2, pa.kind, pa.side, *sim.cut)[0]
+    wij = pair_quantities(ptr, idx, pa.x, pa.y, sim.h, sim.eta2, pa.side, *sim.cut)[0]
     return sim, ptr, idx, wij
 
 

@@ -243,6 +243,26 @@ def test_baffle_thicker_than_its_dummy_stacks():
     refused(raw, "baffle.thickness", "10 lattice columns", "dummy columns")
 
 
+@pytest.mark.parametrize("length, height, fill, columns, rows", [
+    (0.6, 0.6, 0.3, 30, 15), (0.61, 0.6, 0.3, 30, 15), (0.45, 0.6, 0.2, 22, 10), (0.47, 0.6, 0.29, 23, 14),
+    (0.6, 0.61, 0.61, 30, 30)])
+def test_no_water_particle_sits_on_a_wall_whatever_the_tank_size(length, height, fill, columns, rows):
+    """A tank side on a half-integer multiple of d0 (0.61 m at d0 = 0.02) puts a lattice line on the wall
+    face: the wall owns it, so that side becomes round-down(L / d0) d0 and no water particle coincides
+    with (or comes closer than d0 to) a dummy."""
+    from scipy.spatial import cKDTree
+    from solver.geometry import build_particles
+    from solver.particles import FLUID, WALL
+    scene = load_scene(SCENES / "hydrostatic.yaml", ["numerics.d0=0.02", f"tank.length={length}",
+                                                     f"tank.height={height}", f"fluid.fill_depth={fill}"])
+    pa = build_particles(scene)
+    water = np.c_[pa.x[pa.kind == FLUID], pa.y[pa.kind == FLUID]]
+    wall = np.c_[pa.x[pa.kind == WALL], pa.y[pa.kind == WALL]]
+    gap, _ = cKDTree(wall).query(water)
+    assert gap.min() > 0.02 * (1 - 1e-9)
+    assert water.shape[0] == columns * rows
+
+
 def test_body_of_one_particle_across():
     raw = yaml.safe_load(open(SCENES / "C_floating_body.yaml"))
     refused(raw, "body", "two particles", overrides=["numerics.d0=0.025"])

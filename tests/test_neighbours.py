@@ -61,9 +61,9 @@ def test_simulation_density_of_unlisted_dummies_is_their_full_sum():
     sim = Simulation(scene)
     pa = sim.particles
     full_ptr, full_idx = find_neighbours(pa.x, pa.y, sim.radius, sim.box)
-    full = pair_quantities(unsigned(full_ptr), full_idx, pa.x, pa.y, sim.h, sim.eta2, pa.kind, pa.side, *sim.cut)[0]
+    full = pair_quantities(unsigned(full_ptr), full_idx, pa.x, pa.y, sim.h, sim.eta2, pa.side, *sim.cut)[0]
     ptr, idx = sim.neighbours()
-    wij = pair_quantities(ptr, idx, pa.x, pa.y, sim.h, sim.eta2, pa.kind, pa.side, *sim.cut)[0]
+    wij = pair_quantities(ptr, idx, pa.x, pa.y, sim.h, sim.eta2, pa.side, *sim.cut)[0]
     assert np.any(ptr[1:] == ptr[:-1])
     assert np.array_equal(sim.number_density(ptr, wij), kernel_sum(unsigned(full_ptr), full))
 

@@ -35,8 +35,7 @@ def lattice():
     g = (np.arange(n) + 0.5) * D0
     x, y = [a.ravel() for a in np.meshgrid(g, g)]
     ptr, idx = find_neighbours(x, y, 3 * H, (0, n * D0, 0, n * D0))
-    wij, gx, gy, lapf = pair_quantities(ptr, idx, x, y, H, 1e-4 * H * H, np.zeros(x.size, np.int8),
-                                         np.zeros(x.size, np.int8), np.nan, np.nan)
+    wij, gx, gy, lapf = pair_quantities(ptr, idx, x, y, H, 1e-4 * H * H, np.zeros(x.size, np.int8), np.nan, np.nan)
     interior = (np.abs(x - n * D0 / 2) < n * D0 / 2 - 4 * D0) & (np.abs(y - n * D0 / 2) < n * D0 / 2 - 4 * D0)
     return dict(x=x, y=y, ptr=ptr, idx=idx, wij=wij, gx=gx, gy=gy, lapf=lapf, interior=interior)
 
@@ -332,7 +331,7 @@ def test_index_dtypes_do_not_change_a_bit(lattice):
     """The kernels get unsigned views of the index arrays for speed (solver.jit); signed int64 ones,
     as a user might pass, must give the same numbers to the last bit."""
     x, y, ptr, idx = lattice["x"], lattice["y"], lattice["ptr"], lattice["idx"]
-    args = (x, y, H, 1e-4 * H * H, np.zeros(x.size, np.int8), np.zeros(x.size, np.int8), np.nan, np.nan)
+    args = (x, y, H, 1e-4 * H * H, np.zeros(x.size, np.int8), np.nan, np.nan)
     fast = pair_quantities(unsigned(ptr), idx, *args)
     plain = pair_quantities(ptr, idx.astype(np.int64), *args)
     for a, b in zip(fast, plain):
@@ -358,7 +357,7 @@ def _shift(lattice, x, y, u, v, near_surface, kind=None, coefficient=2.0, dt=1e-
     """Particle shifting on the lattice's neighbour lists, with pair quantities of (x, y)."""
     ptr, idx = lattice["ptr"], lattice["idx"]
     kind = np.full(x.size, FLUID, np.int8) if kind is None else kind
-    wij, gx, gy, _ = pair_quantities(ptr, idx, x, y, H, 1e-4 * H * H, kind, np.zeros(x.size, np.int8), np.nan, np.nan)
+    wij, gx, gy, _ = pair_quantities(ptr, idx, x, y, H, 1e-4 * H * H, np.zeros(x.size, np.int8), np.nan, np.nan)
     out = [np.empty(x.size) for _ in range(4)]
     particle_shift(unsigned(ptr), idx, wij, gx, gy, kind, near_surface, u, v, D0 * D0, w(D0, H), coefficient, H, dt,
                    *out)
@@ -390,8 +389,7 @@ def test_shifting_moves_the_free_surface_along_itself(lattice):
     top = y > y.max() - 1.5 * D0
     u, v = 2.0 + 3.0 * x, 1.0 - 0.5 * y
     dx, dy, du, dv = _shift(lattice, x, y, u, v, top)
-    kind = np.full(x.size, FLUID, np.int8)
-    wij, gx, gy, _ = pair_quantities(lattice["ptr"], lattice["idx"], x, y, H, 1e-4 * H * H, kind,
+    wij, gx, gy, _ = pair_quantities(lattice["ptr"], lattice["idx"], x, y, H, 1e-4 * H * H,
                                      np.zeros(x.size, np.int8), np.nan, np.nan)
     ptr, idx = lattice["ptr"], lattice["idx"]
     cx = np.array([np.sum(gx[a:b] * (idx[a:b] != i)) for i, (a, b) in enumerate(zip(ptr[:-1], ptr[1:]))])

@@ -28,7 +28,7 @@ def _floor_flux(reflect):
     x, y = [a.ravel() for a in np.meshgrid(g, (np.arange(-4, 20) + 0.5) * D0)]
     kind = np.where(y < 0, WALL, FLUID).astype(np.int8)
     ptr, idx = find_neighbours(x, y, 3 * H, (0, 0.6, -0.04, 0.2))
-    wij, gx, gy, _ = pair_quantities(ptr, idx, x, y, H, 1e-4 * H * H, kind, np.zeros(x.size, np.int8), np.nan, np.nan)
+    wij, gx, gy, _ = pair_quantities(ptr, idx, x, y, H, 1e-4 * H * H, np.zeros(x.size, np.int8), np.nan, np.nan)
     u = np.zeros(x.size)
     v = np.where(kind == FLUID, -1.0, 0.0)
     if reflect:
@@ -89,7 +89,7 @@ def test_c2_pins_the_kernel_deficient_dummy_layer(wall_pressure):
                                                               f"numerics.wall_pressure={wall_pressure}"]))
     pa = sim.particles
     ptr, idx = find_neighbours(pa.x, pa.y, sim.radius, sim.box)
-    wij, _, _, lapf = pair_quantities(ptr, idx, pa.x, pa.y, sim.h, sim.eta2, pa.kind, pa.side, *sim.cut)
+    wij, _, _, lapf = pair_quantities(ptr, idx, pa.x, pa.y, sim.h, sim.eta2, pa.side, *sim.cut)
     ratio = kernel_sum(ptr, wij) / sim.sigma0
     role, rhs_type = sim.pressure_roles(ptr, idx, ratio < sim.scene["numerics"]["free_surface_threshold"])
     layer = [np.flatnonzero((pa.kind == WALL) & np.isclose(pa.x, -(k + 0.5) * 0.01) & np.isclose(pa.y, 0.105))[0]

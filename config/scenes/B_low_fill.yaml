@@ -4,7 +4,7 @@
 # Derived: L x H = 1.3 x 0.9 m with d = 0.18 m gives exactly w1 = 3.116 rad/s.
 # Assumed (figure-only in the paper): P119 and P136 on the left wall, 0.12 m and 0.2 m above the
 # bottom (the run-up and impact zone of the travelling bore).
-# Cost: about 3,900 particles at d0 = 0.01 and 13,000 at d0 = 0.005; 85 s is 85,000 or more steps.
+# Cost: 4,164 particles at d0 = 0.01 (2,340 water) and 12,944 at d0 = 0.005; 85 s is 85,000 or more steps.
 # Measured (README's claims, docs/claims.md): d0 = 0.01 jacobi_pcg, one thread a run, two at a time, job wall time:
 # C1 1,578 s, C2 1,222 s (122,911 and 120,272 steps; 3,214 and 2,552 s before the speed-ups);
 # d0 = 0.005 amg_pcg, outside the study, resumed across sessions: C1 30,175 s of solver wall time

@@ -2,7 +2,7 @@
 # beta * height (beta < 1) or sinks to the bottom and stays there (beta > 1). Exact reference.
 # The body is thicker than scene C's (8 particle layers at d0 = 0.01) so that its draft is resolved,
 # and twice as wide as high so that a half-density block is upright-stable (w/h > sqrt(6 b (1 - b))).
-# Cost: about 1,700 particles at d0 = 0.01; 3 s is 3,000 steps (about 1 min on one core).
+# Cost: 1,488 particles at d0 = 0.01 (736 water, 624 wall, 128 body); 3 s is 3,000 steps (about 1 min on one core).
 name: archimedes
 description: Floating body in still water, 0.4 m x 0.3 m tank, 0.2 m water; exact reference (Archimedes).
 end_time: 3.0

@@ -22,7 +22,7 @@
 #   50 % of the first-impact peak) at t sqrt(g/H) = 2.76 / 2.72 / 2.93 at sensors 1 / 3 / 4 with C1
 #   (experiment 2.43 / 2.56 / 2.90: +13, +6, +1 %), 2.56 / 2.56 / 3.14 with the exact wall condition
 #   numerics.wall_pressure = hydrostatic (+5, 0, +8 %; sensor 4 was 2.94, +1 %, before commit ebcff48);
-#   at d0 = 0.005 with C1 +5.4 / +1.5 / -5.5 %; see tests/test_validation_scenes.py, docs/verification.md.
+#   at d0 = 0.005 with C1 +5.7 / +3.5 / -0.5 % (jacobi_pcg); see tests/test_validation_scenes.py, docs/verification.md.
 name: dambreak_lobovsky
 description: >
   Dam break after Lobovsky et al. (2014), H300: column 0.6 m x 0.3 m in a 1.61 m long tank

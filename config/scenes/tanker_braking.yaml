@@ -7,7 +7,7 @@
 # Probes: the front wall (x = L, the direction of travel) low down and at 0.25 m, above the still
 #   level, where the surge runs up; gauges 0.05 m from each end wall.
 # Cost: 2,000 water and 1,264 wall particles at d0 = 0.01 (3 s: 3,188 steps, 103 s on one thread),
-#   8,000 and 2,700 at d0 = 0.005.
+#   8,000 and 2,464 at d0 = 0.005.
 name: tanker_braking
 description: Road-tanker compartment (1.0 m x 0.5 m, 0.2 m water) braking at about 0.5 g from 1 m/s.
 end_time: 3.0

@@ -130,7 +130,7 @@ properties:
       cfl: {type: number, exclusiveMinimum: 0, default: 0.2, description: "Courant number C in dt = C h / u_max."}
       dt_max: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: Largest time step (s).}
       dt_min: {type: number, exclusiveMinimum: 0, default: 1.0e-7, description: A run whose time step falls below this is stopped as diverged (s).}
-      force_number: {type: number, exclusiveMinimum: 0, default: 0.25, description: "dt <= force_number sqrt(h / |g_eff|)."}
+      force_number: {type: number, exclusiveMinimum: 0, default: 0.25, description: "dt <= force_number sqrt(h / g_max), g_max = sqrt(g^2 + max |X''|^2) the largest body force over the excitation."}
       viscous_number: {type: number, exclusiveMinimum: 0, default: 0.125, description: "dt <= viscous_number h^2 / nu."}
       linear_solver:
         enum: [jacobi_pcg, amg_pcg, direct]

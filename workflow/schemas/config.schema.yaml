@@ -95,7 +95,7 @@ properties:
         default: 7.0e+4
         description: >
           Single-thread throughput used to predict run times when no benchmark of a finished run is at
-          hand (brief's figures: about 100 steps/s at d0 = 0.02, 25 at 0.01).
+          hand (a rough guess for an unmeasured machine; the study's own runs replace it once they have run).
       predict_for:
         type: string
         default: config/config.yaml

@@ -1,11 +1,12 @@
 """Snakemake adapter: combine one scene's runs into one dataset along its sweep dimensions.
 
-Probe time series, tank displacement, body motion and the per-step diagnostics are interpolated onto
-the scene's time base 0, dt, ..., end_time (dt = study.sample_interval: the scene's own, else
+Probe time series, tank displacement and body motion (``SERIES``) and the per-step diagnostics in
+``STEP`` are interpolated onto the scene's time base 0, dt, ..., end_time (dt = study.sample_interval: the scene's own, else
 output.sample_interval); beyond the time a run
 reached (diverged) they are NaN. Per run: status, reason, time reached, steps, particles, the solver's
-wall time and the benchmark file's wall time, CPU time and peak memory. Particle snapshots stay in the
-run files. Combined with ``xarray.combine_by_coords`` (no dask).
+wall time and the benchmark file's wall time, CPU time and peak memory. Particle snapshots, the energy
+balance (``mechanical_energy``, ``tank_work``, ``energy_gain``), the collision counts and the body's
+caught contacts stay in the run files. Combined with ``xarray.combine_by_coords`` (no dask).
 """
 import logging
 import sys

@@ -14,8 +14,8 @@
 #   2 s a run; worst error up to T = 2.5 with C1 +8.8 / +10.3 / +11.6 % (README).
 # Cost (measured, shared 2-core machine, after the numba cache is warm): d0 = L/15: 450 water + 832
 #   wall particles, 270 steps (dt_max = 1e-3 governs), ~1-3 s (20 s with a cold JIT cache);
-#   d0 = 0.01: 435 + 808; d0 = L/30 (4.87 mm): 1,800 water + ~1,600 wall, 93 s with snapshots every
-#   5 ms (completes; front at T = 2.32 11.3 % ahead of the experiment, against 10.2 % at L/15;
+#   d0 = 0.01: 435 + 808; d0 = L/30 (4.87 mm): 1,800 water + ~1,600 wall, 5 s with the front gauge
+#   (93 s when particle snapshots every 5 ms gave the front; completes; front at T = 2.32 13.7 % ahead of the experiment, against 10.2 % at L/15;
 #   docs/verification.md).
 name: dambreak_koshizuka
 description: >

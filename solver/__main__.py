@@ -2,6 +2,7 @@
 ``python -m solver reference`` (every scene key with its default, as Markdown)."""
 import argparse
 import sys
+import warnings
 from pathlib import Path
 
 
@@ -36,8 +37,13 @@ def _parser():
     return parser
 
 
+def _print_warning(message, category, filename, lineno, file=None, line=None):
+    print(f"warning: {message}", file=sys.stderr)
+
+
 def main(argv=None):
     args = _parser().parse_args(argv)
+    warnings.showwarning = _print_warning  # one plain line a warning, not the source line that raised it
     from .config import SceneError, load_scene, reference_table
 
     if args.command == "reference":

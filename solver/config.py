@@ -5,6 +5,7 @@ takes the schema's documented default, and an unknown key, a wrong type or an im
 refused with a :class:`SceneError` naming the key and the value.
 """
 import copy
+import warnings
 from pathlib import Path
 
 import jsonschema
@@ -84,7 +85,34 @@ def validate_scene(raw, base_dir=None):
                 lines.append(f"{_key(e.absolute_path)} = {e.instance!r}: {e.message}")
         raise SceneError("invalid scene:\n  " + "\n  ".join(lines))
     _check_physics(scene, Path(base_dir) if base_dir else Path.cwd())
+    _warn_of_lattice_rounding(scene)
     return scene
+
+
+class SceneWarning(UserWarning):
+    """A valid scene that will not run quite as written (a size the particle lattice rounds)."""
+
+
+def lattice_size(size, d0):
+    """The extent the lattice gives a tank side or a water depth of ``size``: ``d0`` times the number
+    of cell centres ``(i + 1/2) d0`` strictly below it (:mod:`solver.geometry`'s rule), so a size on a
+    half-integer multiple of ``d0`` rounds down."""
+    i = np.arange(int(size / d0) + 2)
+    return int(np.sum((i + 0.5) * d0 < size)) * d0
+
+
+def _warn_of_lattice_rounding(scene):
+    """Warn, naming the key, when the lattice changes a tank side, the water depth or the column width."""
+    d0 = scene["numerics"]["d0"]
+    sizes = [("tank.length", scene["tank"]["length"]), ("tank.height", scene["tank"]["height"]),
+             ("fluid.fill_depth", scene["fluid"]["fill_depth"])]
+    if scene["fluid"]["column_width"] is not None:
+        sizes.append(("fluid.column_width", scene["fluid"]["column_width"]))
+    for key, size in sizes:
+        made = lattice_size(size, d0)
+        if abs(made - size) > 1e-6 * size:
+            warnings.warn(f"{key} = {size} m is not a multiple of numerics.d0 = {d0} m: the particles sit on "
+                          f"a lattice of spacing d0, so the run has {made:.6g} m", SceneWarning, stacklevel=3)
 
 
 def load_scene(source, overrides=()):

@@ -263,6 +263,20 @@ def test_no_water_particle_sits_on_a_wall_whatever_the_tank_size(length, height,
     assert water.shape[0] == columns * rows
 
 
+def test_a_size_the_lattice_rounds_is_named_in_a_warning():
+    """A tank side or a depth that is not a multiple of d0 runs as the lattice makes it; the scene
+    loads, with a warning naming the key, the size asked for and the size the run has."""
+    import warnings
+    from solver.config import SceneWarning
+    with pytest.warns(SceneWarning, match=r"tank.length = 0.61 m .* the run has 0.6 m"):
+        load_scene(SCENES / "hydrostatic.yaml", ["numerics.d0=0.02", "tank.length=0.61"])
+    with pytest.warns(SceneWarning, match=r"fluid.fill_depth = 0.295 m .* the run has 0.29 m"):
+        load_scene(SCENES / "hydrostatic.yaml", ["numerics.d0=0.01", "fluid.fill_depth=0.295"])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        load_scene(SCENES / "A_high_fill.yaml", ["numerics.d0=0.005"])
+
+
 def test_body_of_one_particle_across():
     raw = yaml.safe_load(open(SCENES / "C_floating_body.yaml"))
     refused(raw, "body", "two particles", overrides=["numerics.d0=0.025"])

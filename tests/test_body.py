@@ -19,7 +19,8 @@ def test_free_fall_is_exact_and_rigid():
 
     Its interior particles see a complete kernel, so the density-invariance term acts on the
     round-off of the summation density (about 1e-16, times rho0 alpha / dt^2); the resulting pressure
-    moves the fall off exact g by about 1e-9 relative, the tolerance below. The shape is exact.
+    moves the fall's velocity off exact g by 1.9e-9 relative after 60 steps (measured; the tolerance
+    is 5e-9) and its centre by 2.4e-10. The shape is exact.
     """
     scene = load_scene(SCENES / "archimedes.yaml", ["numerics.d0=0.01"])
     scene["fluid"]["fill_depth"] = 0.03  # the body far above the water: the scene check would refuse it
@@ -33,13 +34,13 @@ def test_free_fall_is_exact_and_rigid():
         sim.step(1.0)
     x, y = sim.particles.x[body], sim.particles.y[body]
     assert sim.t == pytest.approx(0.06)
-    assert sim.body.velocity[1] == pytest.approx(-G * sim.t, rel=1e-8)
+    assert sim.body.velocity[1] == pytest.approx(-G * sim.t, rel=5e-9)
     assert abs(sim.body.velocity[0]) < 1e-15 and abs(sim.body.omega) < 1e-12
     dist = np.hypot(x[:, None] - x[None, :], y[:, None] - y[None, :])
     assert np.abs(dist - dist0).max() < 1e-12
     # semi-implicit Euler: y_c(t_n) = y_c(0) - g dt^2 n(n+1)/2 for a constant dt
     dt = sim.last["dt"]
-    assert sim.body.center[1] == pytest.approx(np.mean(y0) - G * dt * dt * 60 * 61 / 2, rel=1e-8)
+    assert sim.body.center[1] == pytest.approx(np.mean(y0) - G * dt * dt * 60 * 61 / 2, rel=1e-9)
 
 
 def test_body_collision_is_a_rigid_contact():
@@ -259,7 +260,8 @@ def test_body_snaps_to_the_lattice_and_down_on_a_tie():
 
 
 def test_body_in_a_corner_leaves_no_contact_approaching():
-    """A tilted block driven into a corner of the dummy lattice touches both walls at once; after the
+    """A tilted block driven into a corner of the dummy lattice (38 of the 40 trials collide, 25 of them
+    within reach of both walls at once; the test asserts at least 35 and 20); after the
     body-wall collisions no contact may still approach (each contact's impulse, taken one after another,
     can bring back an approach another contact had removed)."""
     from solver.neighbours import find_neighbours
@@ -269,6 +271,7 @@ def test_body_in_a_corner_leaves_no_contact_approaching():
     wx, wy = np.meshgrid((np.arange(-4, 12) + 0.5) * d0, (np.arange(-4, 12) + 0.5) * d0)
     wall = (wx < 0) | (wy < 0)
     rng = np.random.default_rng(3)
+    both_walls = struck = 0
     for trial in range(40):
         angle = rng.uniform(0.05, 0.6)
         qx, qy = np.meshgrid((np.arange(6) - 2.5) * d0, (np.arange(3) - 1.0) * d0)
@@ -287,7 +290,12 @@ def test_body_in_a_corner_leaves_no_contact_approaching():
         speed, heading = rng.uniform(0.1, 1.0), rng.uniform(np.pi, 1.5 * np.pi)
         rigid = np.array([cx, cy, speed * np.cos(heading), speed * np.sin(heading), rng.uniform(-20, 20),
                           mass[body].sum(), inertia])
-        body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan, *PAIR)
+        close = [np.hypot(x[body][:, None] - x[~body & side][None, :], y[body][:, None] - y[~body & side][None, :]).min()
+                 < 0.75 * d0 for side in (x < 0, y < 0)]
+        both_walls += all(close)
+        hits = body_wall_collisions(ptr, idx, kind, np.zeros(x.size, np.int8), x, y, 0.75 * d0, e, rigid, np.nan, np.nan,
+                                    *PAIR)
+        struck += hits > 0
         for j in np.flatnonzero(body):
             dx, dy = x[j] - x[~body], y[j] - y[~body]
             r = np.hypot(dx, dy)
@@ -296,3 +304,4 @@ def test_body_in_a_corner_leaves_no_contact_approaching():
             vj = rigid[3] + rigid[4] * (x[j] - cx)
             vn = (uj * dx[near] + vj * dy[near]) / r[near]
             assert np.all(vn >= -1e-12), (trial, j, vn.min())
+    assert struck >= 35 and both_walls >= 20, f"{struck} of 40 trials collide, {both_walls} touch both walls"

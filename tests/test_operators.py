@@ -294,6 +294,8 @@ from solver.simulation import Simulation
 sim = Simulation(load_scene(sys.argv[1], overrides=["numerics.d0=0.02", *sys.argv[2:]]))
 for _ in range(20):
     sim.step(1.0)
+from threadpoolctl import threadpool_info
+print(",".join(sorted({i.get("architecture") or "?" for i in threadpool_info() if i["internal_api"] == "openblas"})))
 print(hashlib.sha1(sim.particles.p.tobytes() + sim.particles.x.tobytes() + sim.particles.u.tobytes()).hexdigest())
 """
 
@@ -323,7 +325,9 @@ def test_a_run_gives_the_same_bits_with_every_blas_kernel(scene_file, overrides)
         env = dict(os.environ, OPENBLAS_CORETYPE=kernel, NUMBA_NUM_THREADS="1")
         out = subprocess.run([sys.executable, "-c", _BLAS_RUN, str(scene), *overrides], env=env, capture_output=True,
                              text=True, check=True)
-        digests.add(out.stdout.split()[-1])
+        kernels, digest = out.stdout.split()[-2:]
+        assert kernels == kernel, f"OPENBLAS_CORETYPE={kernel} was not taken: OpenBLAS runs {kernels}"
+        digests.add(digest)
     assert len(digests) == 1
 
 

@@ -1,4 +1,6 @@
 """Checkpoint and resume, and determinism across thread counts."""
+import pickle
+
 import numba
 import numpy as np
 import pytest
@@ -178,9 +180,10 @@ def test_stop_on_an_output_time_resumes_without_losing_it(tmp_path):
 
 
 def test_a_second_signal_mid_step_keeps_the_consistent_checkpoint(tmp_path, monkeypatch):
-    """A second SIGTERM arriving inside a step interrupts at once and saves nothing: the resumed run
-    (from the start, as no periodic checkpoint was due) equals the uninterrupted one. Saving there put
-    one step's velocities beside the previous step's positions."""
+    """A second SIGTERM arriving inside a step interrupts at once and saves nothing: the checkpoint of
+    the last output time before it stays (checkpoints every output time here), and the run resumed
+    from it equals the uninterrupted one. Saving mid-step put one step's velocities beside the previous
+    step's positions."""
     import os
     import signal
 
@@ -201,9 +204,11 @@ def test_a_second_signal_mid_step_keeps_the_consistent_checkpoint(tmp_path, monk
     monkeypatch.setattr(simulation, "collisions", signalling)
     checkpoint = tmp_path / "sig.checkpoint"
     with pytest.raises(KeyboardInterrupt):
-        run(scene, checkpoint=checkpoint)
+        run(scene, checkpoint=checkpoint, checkpoint_every=0.0)
     monkeypatch.setattr(simulation, "collisions", real)
-    assert not checkpoint.exists()
+    with open(checkpoint, "rb") as f:
+        kept = pickle.load(f)
+    assert 0 < kept["n_steps"] < 15, kept["n_steps"]  # an output time before the signals, not step 16
     resumed = run(scene, checkpoint=checkpoint)
     for name in ["pressure", "elevation"]:
         xr.testing.assert_equal(resumed[name], full[name])

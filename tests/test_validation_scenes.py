@@ -21,6 +21,7 @@ import pytest
 import xarray as xr
 
 from solver import load_scene, run
+from solver.config import lattice_size
 from solver.particles import FLUID
 from solver.validation import REFERENCES, arrival_time, load_reference, peak_arrival, surge_front
 
@@ -84,14 +85,17 @@ def _ko_errors(front, name, shift=0.0):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="measured: -5.8, +0.4, +5.0, +3.6, +7.0, +10.2 % at T = 0.38-2.32; the "
-                                       "simulated front runs ahead of the experiment (as K&O's own MPS does); "
-                                       "+10.2 to +12.8 % at T <= 2.32 over five time-step sequences (probe interval 4.5-5.5 ms, "
-                                       "docs/shortfalls.md); refined to L/60-L/80 it settles +15.9 % ahead")
-def test_surge_front_koshizuka_oka_within_10_percent(ko_front):
-    """Issue 2/3 criterion as stated: no time shift, every experimental point up to T = 2.5."""
+def test_surge_front_koshizuka_oka_within_10_percent(ko_front, request):
+    """The criterion as stated: no time shift, every experimental point up to T = 2.5. It fails by a
+    little, so it is a strict xfail; the run must still cover every point and stay within 15 % (the
+    measured shortfall with room for another time-step sequence), or the test fails outright."""
     Tr, Zr, err = _ko_errors(ko_front, "koshizuka_oka_surge")
     table = ", ".join(f"T={t:.3f}: {100 * e:+.1f}%" for t, e in zip(Tr, err))
+    assert np.all(np.abs(err) <= 0.15), f"worse than the known shortfall: {table}"
+    request.applymarker(pytest.mark.xfail(strict=True, reason=(
+        "measured: -5.8, +0.4, +5.0, +3.6, +7.0, +10.2 % at T = 0.38-2.32; the simulated front runs ahead of "
+        "the experiment (as K&O's own MPS does); +10.2 to +12.8 % at T <= 2.32 over five time-step sequences "
+        "(probe interval 4.5-5.5 ms, docs/shortfalls.md); refined to L/60-L/80 it settles +15.9 % ahead")))
     assert np.all(np.abs(err) <= KO_TOL), f"surge front errors vs Koshizuka & Oka experiment: {table}"
 
 
@@ -390,7 +394,8 @@ def test_validation_scene_smoke(name):
     assert ds.attrs["n_steps"] == 5 and ds.attrs["n_fluid"] > 100
     assert list(ds.pressure_probe.values) == VALIDATION_SCENES[name]
     assert np.isfinite(ds.kinetic_energy.values).all() and np.isfinite(ds.pressure.values).all()
+    d0 = scene["numerics"]["d0"]
+    face = lattice_size(scene["tank"]["length"], d0)  # the built right wall: 1.60 m for Lobovsky's 1.61 at d0 = 0.02
     for probe in VALIDATION_SCENES[name]:
-        if probe.startswith(("sensor", "P")):
-            # on the scene's wall (the built face is at round(L / d0) d0: 1.60 m for Lobovsky's 1.61 at d0 = 0.02)
-            assert float(ds.probe_x.sel(pressure_probe=probe)) == scene["tank"]["length"]
+        if probe.startswith(("sensor", "P")):  # on the right wall as built, within half a spacing
+            assert abs(float(ds.probe_x.sel(pressure_probe=probe)) - face) <= 0.5 * d0 * (1 + 1e-9)

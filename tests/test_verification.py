@@ -60,10 +60,14 @@ def test_hydrostatic_volume_within_half_percent(hydrostatic):
 
 
 def test_hydrostatic_particles_at_rest(hydrostatic, request):
-    if hydrostatic.attrs["variant"] in AT_REST:
-        request.applymarker(pytest.mark.xfail(strict=True, reason=AT_REST[hydrostatic.attrs["variant"]]))
+    """The largest speed over the last 0.5 s below 1 % of sqrt(g d). The paper's scheme misses it (a
+    strict xfail), but must stay within twice its measured shortfall, or the test fails outright."""
     late = hydrostatic.step_time >= float(hydrostatic.step_time[-1]) - 0.5  # the end, and the last 0.5 s
-    assert float(hydrostatic.max_speed[late].max()) < 0.01 * np.sqrt(G * DEPTH)
+    fastest = float(hydrostatic.max_speed[late].max()) / np.sqrt(G * DEPTH)
+    if hydrostatic.attrs["variant"] in AT_REST:
+        assert fastest < 0.28, f"{fastest:.3f} sqrt(g d): worse than the known shortfall"
+        request.applymarker(pytest.mark.xfail(strict=True, reason=AT_REST[hydrostatic.attrs["variant"]]))
+    assert fastest < 0.01, f"{fastest:.4f} sqrt(g d)"
 
 
 def zero_crossing_period(t, signal):

@@ -370,11 +370,30 @@ def test_c1_c2_claims_do_not_read_a_diverged_run_as_a_result():
             claim({"A": scene}, config)
 
 
-def test_checkpoints_and_rerun_trigger_agree_on_the_solver_version():
-    """A run that Snakemake would rerun after a solver change must not resume its old checkpoint either."""
-    from solver.checkpoint import code_key
+def test_checkpoints_and_rerun_trigger_agree_on_the_solver_version(tmp_path):
+    """A run that Snakemake would rerun after a solver change must not resume its old checkpoint either:
+    the study's fingerprint and the checkpoint's code key change together, on an edit to a source or a
+    schema file, and neither changes on a compiled cache or another file."""
+    import shutil
+    from solver.checkpoint import code_key, source_hash
 
     assert study.solver_fingerprint() == code_key()[:16]
+    package = tmp_path / "solver"
+    shutil.copytree(ROOT / "solver", package, ignore=shutil.ignore_patterns("__pycache__"))
+    keys = [(study.solver_fingerprint(package), source_hash(package)[:16])]
+    (package / "__pycache__").mkdir(exist_ok=True)
+    (package / "__pycache__" / "kernels.w-1.py311.nbi").write_bytes(b"cache")
+    (package / "notes.txt").write_text("not source")
+    keys.append((study.solver_fingerprint(package), source_hash(package)[:16]))
+    with open(package / "kernels.py", "a") as f:
+        f.write("\n# an edit\n")
+    keys.append((study.solver_fingerprint(package), source_hash(package)[:16]))
+    with open(package / "schema" / "scene.schema.yaml", "a") as f:
+        f.write("\n# an edit\n")
+    keys.append((study.solver_fingerprint(package), source_hash(package)[:16]))
+    assert all(a == b for a, b in keys)
+    assert keys[0] == keys[1] and keys[0][0] == code_key()[:16]
+    assert len({a for a, _ in keys[1:]}) == 3
 
 
 def test_cost_model_does_not_extrapolate_from_one_resolution():

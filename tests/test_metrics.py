@@ -14,7 +14,7 @@ from conftest import ROOT
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 from claims import roughness  # noqa: E402
 from metrics import errors  # noqa: E402
-from validation_table import criterion_end, evaluate  # noqa: E402
+from validation_table import criterion_end, evaluate, is_judged, unmeasured_verdict  # noqa: E402
 
 DT = 0.01
 
@@ -104,3 +104,23 @@ def test_validation_mean_front_and_rms_criteria():
     te, ve = np.array([1.0, 3.0]), np.array([-1.0, 1.0])
     value, _, err = evaluate({"kind": "rms_of_range"}, t, curve_on(te, ve, t) + 0.1, te, ve)
     assert value == err == pytest.approx(0.05)
+
+
+def test_a_diverged_or_silent_run_misses_a_criterion_and_a_failed_one_is_unjudged():
+    """Validation verdicts without an error: a run that diverged before the window's end misses the
+    criterion, as does an arrival whose defined signal never presses in the window; a failed or
+    stopped run, or an undefined signal, is not measurable; the denominator counts only the judged."""
+    import pandas as pd
+    arrival = {"kind": "arrival", "window": [2.0, 4.5], "tolerance": 0.1}
+    t = np.arange(0.0, 6.0, 0.01)
+    quiet, undefined = np.zeros_like(t), np.full_like(t, np.nan)
+    assert unmeasured_verdict(arrival, "diverged", 3.0, 4.5, t, quiet) == "outside (diverged)"
+    assert unmeasured_verdict(arrival, "completed", 6.0, 4.5, t, quiet) == "outside (no impact)"
+    assert unmeasured_verdict(arrival, "completed", 6.0, 4.5, t, undefined) == "not measurable"
+    for status in ("failed", "stopped"):
+        assert unmeasured_verdict(arrival, status, 3.0, 4.5, t, quiet) == "not measurable"
+    front = {"kind": "front", "until": 2.5, "tolerance": 0.1}
+    assert unmeasured_verdict(front, "completed", 3.0, 2.4, t, undefined) == "not measurable"
+    verdicts = pd.Series(["within", "outside", "outside (diverged)", "outside (no impact)", "not measurable",
+                          "reported"])
+    assert is_judged(verdicts).tolist() == [True, True, True, True, False, False]

@@ -207,8 +207,11 @@ def test_smoke_dag_exercises_every_rule():
     ({"scenes": {"A": {"file": "config/scenes/missing.yaml"}}}, "missing.yaml"),
     ({"scenes": {"A": {"sweep": {"beta": [0.5]}}}}, "sweep.beta"),
     ({"scenes": {"A": {"sweep": {"d0": [-0.01]}}}}, "-0.01"),
+    ({"scenes": {"dambreak_lobovsky": {"experiments": {"sensor1": {"file": "data/reference/missing.csv"}}}}},
+     "scenes.dambreak_lobovsky.experiments.sensor1.file: 'data/reference/missing.csv' does not exist"),
 ], ids=["unknown-scene", "misspelt-key", "misspelt-scene-key", "d0-zero", "d0-negative", "bad-bc",
-        "beta-without-body", "missing-scene-file", "scene-sweep-on-undeclared-axis", "scene-sweep-d0-negative"])
+        "beta-without-body", "missing-scene-file", "scene-sweep-on-undeclared-axis", "scene-sweep-d0-negative",
+        "missing-experiment-file"])
 def test_bad_config_stops_before_any_job(tmp_path, bad, needle):
     path = tmp_path / "bad.yaml"
     path.write_text(yaml.safe_dump({"results_dir": str(tmp_path / "results"), **bad}))
@@ -227,6 +230,10 @@ def test_smoke_dag_end_to_end(tmp_path):
     assert out.returncode == 0, out.stdout[-4000:] + out.stderr[-4000:]
     again = snakemake(*args, "-n")  # the solver fingerprint is stable: a second call has nothing to do
     assert again.returncode == 0 and "Nothing to be done" in again.stdout + again.stderr, again.stdout[-3000:]
+    edited = snakemake(*args[:-2], "metrics={max_shift: 0.05}", "--cores", "2", "-n")  # args[:-2] ends in --config
+    rules = set(re.findall(r"^(?:local)?rule (\w+):", edited.stdout + edited.stderr, re.M))
+    assert {"collect", "tables", "claims", "validation"} <= rules and not rules & {"simulate", "simulate_stability"}, \
+        rules  # a changed setting of the post-processing reruns it, not the runs
     report = snakemake(*args, "--report", str(results / "report.html"))
     assert report.returncode == 0, report.stderr[-3000:]
     assert (results / "report.html").stat().st_size > 10_000
@@ -310,19 +317,22 @@ def test_solver_fingerprint_follows_the_solver_source(tmp_path):
 
 
 def _collected_body_scene(reached):
-    """A collected scene C along density_ratio: beta 1.25 sinks to the floor by 2 s, the others drift down
+    """A collected scene C along density_ratio: beta 1.25 sinks to the floor by 2 s tilted by 0.1 rad, so
+    that a corner touches (at 1.89 s) before its centre says it lies flat (1.99 s); the others drift down
     slowly (no dive); a run whose ``reached`` time is below 10 s stopped there as diverged (NaN
     afterwards, as collect writes it)."""
     t = np.round(np.arange(0, 10.001, 0.01), 2)
     betas = [0.52, 1.0, 1.25]
     body_y = np.array([0.30 - 0.001 * t, 0.30 - 0.001 * t, np.maximum(0.30 - 0.14 * t, 0.02)])
+    body_angle = np.array([0.0 * t, 0.0 * t, 0.1 + 0.0 * t])
     elevation = np.array([[0.30 + 0.001 * k + 0.0 * t for k, _ in enumerate(betas)]])
     for k, b in enumerate(betas):
         body_y[k, t > reached[b]] = np.nan
         elevation[0, k, t > reached[b]] = np.nan
-    scene = {"fluid": {"fill_depth": 0.3}, "body": {"height": 0.03}}
+    scene = {"fluid": {"fill_depth": 0.3}, "body": {"height": 0.03, "width": 0.26}}
     return xr.Dataset(
         {"body_y": (("density_ratio", "time"), body_y),
+         "body_angle": (("density_ratio", "time"), body_angle),
          "elevation": (("gauge", "density_ratio", "time"), elevation),
          "pressure": (("pressure_probe", "density_ratio", "time"), np.zeros((0, 3, t.size))),
          "time_reached": ("density_ratio", [reached[b] for b in betas]),
@@ -344,7 +354,7 @@ def test_claims_do_not_read_a_diverged_run_as_a_result():
         claims.claim7(diverged, config)
     complete = {"C": _collected_body_scene({0.52: 10.0, 1.0: 10.0, 1.25: 10.0})}
     measured, ok, _ = claims.claim6(complete, config)  # no dive by 10 s: a wrong behaviour, not unmeasurable
-    assert not ok and "does not dive by 10 s" in measured and "reaches the bottom at 1.99 s" in measured
+    assert not ok and "does not dive by 10 s" in measured and "touches the bottom at 1.89 s (lies flat at 1.99 s)" in measured
     measured, ok, _ = claims.claim7(complete, config)
     assert ok and "beta 1.25: 0.302 m" in measured
 
@@ -467,3 +477,75 @@ def test_cost_model_keeps_a_scene_s_own_speed():
     runs = runs.set_index("run")["predicted_s"]
     ratio = runs["scene~A/bc~neumann/d0~0.01"] / runs["scene~E/bc~neumann/d0~0.01"]
     assert ratio == pytest.approx(1.5, rel=1e-9)
+
+
+def _collected_low_fill(statuses):
+    """A collected scene B over wall_pressure x d0 (85 s, P119 a sine, C2's with a 30 Hz ripple so it is
+    the rougher); ``statuses`` maps (bc, d0) to the run's status, a run not completed ending at 40 s."""
+    t = np.round(np.arange(0, 85.001, 0.01), 2)
+    bcs, d0s = ["dirichlet", "neumann"], [0.005, 0.01]
+    p = np.zeros((1, 2, 2, t.size))
+    reached = np.zeros((2, 2))
+    status = np.empty((2, 2), dtype=object)
+    for i, bc in enumerate(bcs):
+        for j, d0 in enumerate(d0s):
+            st = statuses.get((bc, d0), "completed")
+            end = 85.0 if st == "completed" else 40.0
+            ripple = 50.0 * np.sin(2 * np.pi * 30 * t) if bc == "dirichlet" else 0.0
+            p[0, i, j] = np.where(t <= end, 1000 + 500 * np.sin(3.116 * t) + ripple, np.nan)
+            reached[i, j], status[i, j] = end, st
+    return xr.Dataset(
+        {"pressure": (("pressure_probe", "wall_pressure", "d0", "time"), p),
+         "time_reached": (("wall_pressure", "d0"), reached), "status": (("wall_pressure", "d0"), status.astype(str))},
+        coords={"time": t, "wall_pressure": bcs, "d0": d0s, "pressure_probe": ["P119"]},
+        attrs={"scene_name": "B", "sweep_dimensions": "wall_pressure d0"})
+
+
+def test_claim4_counts_only_a_divergence_against_a_wall_condition():
+    """Claim 4 ("C1 stays stable to 85 s; C2 performs poorly or diverges"): a diverged C2 run reproduces it,
+    a diverged C1 run refutes it, and a run that failed (an error) or was stopped (a step limit) is no
+    evidence either way: not measurable, naming the run."""
+    import importlib
+    claims = importlib.import_module("claims")
+    config = {"select": {"bc": "neumann", "beta": 0.52}, "metrics": {"smoothing_window": 0.1},
+              "output": {"sample_interval": 0.01}, "scenes": {"B": {"paper_end_time": 85.0}}}
+    measured, ok, _ = claims.claim4({"B": _collected_low_fill({})}, config)
+    assert ok and "C2 d0 = 0.005: completed at 85 s" in measured  # both complete, C2 the rougher
+    _, ok, _ = claims.claim4({"B": _collected_low_fill({("dirichlet", 0.005): "diverged"})}, config)
+    assert ok
+    _, ok, why = claims.claim4({"B": _collected_low_fill({("neumann", 0.01): "diverged"})}, config)
+    assert not ok and why == "a C1 run diverged"
+    for st in ("failed", "stopped"):
+        with pytest.raises(claims.Unmeasurable, match=rf"the C2 run at d0 = 0.01 {st}, neither completed nor diverged"):
+            claims.claim4({"B": _collected_low_fill({("dirichlet", 0.01): st})}, config)
+
+
+def test_the_cost_table_gives_no_error_to_a_reference_run_and_names_a_truncated_reference():
+    """tables.cost_table: a reference run's zero error against itself is no accuracy (blank), and each
+    run says what its errors are against, a reference that diverged flagged; the figure's panel title too."""
+    import importlib
+    tables = importlib.import_module("tables")
+    fine, coarse = "scene~E/bc~neumann/d0~0.005", "scene~E/bc~neumann/d0~0.01"
+    runs = pd.DataFrame({"run": [fine, coarse], "job_wall_time_s": [900.0, 120.0], "status_reason": ["", ""]})
+    detail = f"{fine} [reference diverged]"
+    errs = pd.DataFrame({"run": [fine, coarse], "probe": ["P3", "P3"], "nrms": [0.0, 0.05],
+                         "reference": ["self", "finest run"], "reference_detail": [f"{fine} (is the reference)", detail]})
+    cost = tables.cost_table(runs, errs).set_index("run")
+    assert np.isnan(cost.loc[fine, "nrms_P3"]) and cost.loc[coarse, "nrms_P3"] == 0.05
+    assert cost.loc[coarse, "errors_against"] == detail and "status_reason" not in cost
+    assert tables.reference_label(errs.iloc[1:]) == "finest C1 [reference diverged: errors over its span]"
+
+
+def test_a_scene_without_the_selected_wall_condition_shows_the_same_run_in_every_figure():
+    """Without config select.bc among a scene's runs, the snapshot rules (common.smk) and the series
+    figures and claims (plotting.selected_point, on a collected dataset whose wall_pressure is sorted)
+    fall back alike: to the first wall condition of the scene's sweep order."""
+    import importlib
+    plotting = importlib.import_module("plotting")
+    config = {"select": {"bc": "neumann", "beta": 0.52}, "sweep": {"bc": ["neumann", "dirichlet", "hydrostatic"]},
+              "scenes": {"X": {"sweep": {"bc": ["hydrostatic", "dirichlet"]}}, "Y": {}}}
+    ds = xr.Dataset(coords={"wall_pressure": ["dirichlet", "hydrostatic"], "d0": [0.005, 0.01]},
+                    attrs={"scene_name": "X", "sweep_dimensions": "wall_pressure d0"})
+    assert plotting.selected_point(ds, config) == {"wall_pressure": "hydrostatic", "d0": 0.005}
+    assert study.selected_bc(config, "Y", ["hydrostatic", "dirichlet"]) == "dirichlet"  # the study's order
+    assert study.selected_bc(config, "Y", ["dirichlet", "neumann"]) == "neumann"  # select.bc when it ran

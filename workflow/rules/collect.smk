@@ -3,6 +3,7 @@
 
 rule collect:
     input:
+        helpers=HELPER_CODE,
         runs=scene_run_files,
         benchmarks=scene_benchmark_files,
     output:
@@ -10,6 +11,7 @@ rule collect:
     log:
         f"{R}/collected/scene~{{scene}}.log",
     params:
+        settings=SETTINGS,
         sweep=scene_sweep,
     script:
         "../scripts/collect.py"

@@ -15,6 +15,8 @@ if _problems:
 validate(config, schema=str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"))  # + defaults
 try:
     TABLE = study.run_table(config)  # the study's runs and the stability variants, one row each
+    for _scene in config["run_scenes"]:
+        study.experiment_specs(config, _scene)  # a configured experiment file that is missing
 except study.StudyConfigError as err:
     raise WorkflowError(str(err))
 RUNS = study.main_runs(TABLE)
@@ -24,6 +26,14 @@ VARIANTS = list(STABILITY["variant"])
 R = config["results_dir"]
 SOLVER = study.solver_fingerprint()
 SCENES = list(config["run_scenes"])
+
+#: what the post-processing rules (collect, tables, figures) read besides their declared inputs, so that
+#: a change to it reruns them: the modules their scripts import (Snakemake tracks the script a rule
+#: runs, not what that imports), as an input each, and the study config they read
+#: (``snakemake.config``: select, metrics, the experiments' criteria, ...), as a param
+HELPER_CODE = ["workflow/scripts/study.py", "workflow/scripts/metrics.py", "workflow/scripts/plotting.py",
+               "workflow/scripts/stability.py", "workflow/scripts/tableio.py", "solver/validation.py"]
+SETTINGS = config
 
 
 wildcard_constraints:
@@ -117,7 +127,7 @@ def stability_targets():
 def selected_run(scene, beta=None):
     """The run a one-run-per-scene figure shows: config 'select' wall condition, finest d0."""
     rows = RUNS[RUNS["scene"] == scene]
-    bc = config["select"]["bc"] if config["select"]["bc"] in set(rows["bc"]) else rows["bc"].iloc[0]
+    bc = study.selected_bc(config, scene, rows["bc"].unique())
     rows = rows[rows["bc"] == bc]
     rows = rows[rows["d0"] == study.finest(rows["d0"])]
     if rows["beta"].notna().any():

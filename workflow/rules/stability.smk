@@ -26,6 +26,7 @@ rule simulate_stability:
 
 rule stability_table:
     input:
+        helpers=HELPER_CODE,
         runs=stability_run_files,
         benchmarks=stability_benchmark_files,
     output:
@@ -33,6 +34,7 @@ rule stability_table:
                    labels={"table": "stability"}),
         md=f"{R}/tables/stability.md",
     params:
+        settings=SETTINGS,
         variants=VARIANTS,
         shared=STABILITY["same_as"].dropna().rename(lambda run: run.split("/", 1)[1]).to_dict(),
     log:
@@ -43,6 +45,7 @@ rule stability_table:
 
 rule stability_figure:
     input:
+        helpers=HELPER_CODE,
         runs=stability_run_files,
         table=f"{R}/tables/stability.csv",
     output:
@@ -50,6 +53,7 @@ rule stability_figure:
                    labels={"figure": "stability"}),
         pdf=f"{R}/figures/stability.pdf",
     params:
+        settings=SETTINGS,
         variants=VARIANTS,
     log:
         f"{R}/figures/stability.log",

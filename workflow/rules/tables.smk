@@ -5,6 +5,7 @@
 
 rule tables:
     input:
+        helpers=HELPER_CODE,
         collected=collected_files,
         experiments=all_experiment_files,
     output:
@@ -20,6 +21,7 @@ rule tables:
                        category="Figures", subcategory="Accuracy and cost", labels={"figure": "error_vs_walltime"}),
         fig_pdf=f"{R}/figures/error_vs_walltime.pdf",
     params:
+        settings=SETTINGS,
         scenes=SCENES,
     log:
         f"{R}/tables/tables.log",
@@ -29,6 +31,7 @@ rule tables:
 
 rule validation:
     input:
+        helpers=HELPER_CODE,
         collected=validated_collected_files,
         experiments=all_experiment_files,
     output:
@@ -39,6 +42,7 @@ rule validation:
                    category="Figures", subcategory="Accuracy and cost", labels={"figure": "validation_vs_walltime"}),
         pdf=f"{R}/figures/validation_vs_walltime.pdf",
     params:
+        settings=SETTINGS,
         scenes=VALIDATED,
     log:
         f"{R}/tables/validation.log",
@@ -48,12 +52,14 @@ rule validation:
 
 rule claims:
     input:
+        helpers=HELPER_CODE,
         collected=collected_files,
         experiments=all_experiment_files,
     output:
         csv=report(f"{R}/tables/claims.csv", caption="../report/claims.rst", category="Tables", labels={"table": "claims"}),
         md=f"{R}/tables/claims.md",
     params:
+        settings=SETTINGS,
         scenes=SCENES,
     log:
         f"{R}/tables/claims.log",
@@ -63,12 +69,15 @@ rule claims:
 
 rule predict_cost:
     input:
+        helpers=HELPER_CODE,
         collected=collected_files,
         study=config["cost"]["predict_for"],  # the study config it predicts
     output:
         csv=report(f"{R}/tables/cost_prediction.csv", caption="../report/cost_prediction.rst", category="Tables",
                    labels={"table": "cost_prediction"}),
         md=f"{R}/tables/cost_prediction.md",
+    params:
+        settings=SETTINGS,
     log:
         f"{R}/tables/cost_prediction.log",
     script:

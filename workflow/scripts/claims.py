@@ -144,14 +144,19 @@ def claim4(d, config):
             p = {**point(b, config, bc), "d0": float(d0)}
             text.append(f"{study.BC_LABELS[bc]} d0 = {float(d0):g}: {status(b, p)} at {float(b['time_reached'].sel(p)):.3g} s")
     measured = "; ".join(text)
-    c1_ok = all(status(b, {**point(b, config, "neumann"), "d0": float(v)}) == "completed" for v in b["d0"].values)
-    if not c1_ok:
-        return measured, False, "a C1 run did not complete"
+    ends = {(bc, float(v)): status(b, {**point(b, config, bc), "d0": float(v)})
+            for bc in ("neumann", "dirichlet") for v in b["d0"].values}
+    for (bc, d0), st in ends.items():
+        if st not in ("completed", "diverged"):  # failed (an error, not the physics) or stopped (a step limit)
+            raise Unmeasurable(f"the {study.BC_LABELS[bc]} run at d0 = {d0:g} {st}, neither completed nor "
+                               f"diverged ({measured})")
+    if any(st == "diverged" for (bc, _), st in ends.items() if bc == "neumann"):
+        return measured, False, "a C1 run diverged"
     paper_end = config["scenes"]["B"].get("paper_end_time") or 85.0
     if end_time(b) < paper_end:
         raise Unmeasurable(f"runs end at {end_time(b):g} s < {paper_end:g} s ({measured})")
     w, dt = config["metrics"]["smoothing_window"], study.sample_interval(config, "B")
-    c2_bad = any(status(b, {**point(b, config, "dirichlet"), "d0": float(v)}) != "completed" for v in b["d0"].values)
+    c2_bad = any(st == "diverged" for (bc, _), st in ends.items() if bc == "dirichlet")
     r1 = roughness(series(b, "P119", point(b, config, "neumann"), 2 * w), w, dt)
     r2 = roughness(series(b, "P119", point(b, config, "dirichlet"), 2 * w), w, dt) if not c2_bad else np.nan
     return (f"{measured}; P119 roughness C1 {r1:.3g}, C2 {r2:.3g}", c2_bad or r2 > r1,
@@ -179,10 +184,19 @@ def claim5(d, config):
             "reproduced if the baffle's reductions are 15 +- 10 % and 28 +- 10 % and the body's changes below 10 %")
 
 
+CRITERION6 = ("touch-down (the lowest corner within 1.5 d0 of the floor) at 2 +- 0.5 s, dive at 3 +- 0.5 s, "
+              "beta 0.52's centre above d - h throughout")
+
+
+def lowest_point(y, angle, width, height):
+    """Height of a tilted rectangle's lowest corner: y - (width/2) |sin a| - (height/2) |cos a|."""
+    return y - 0.5 * width * np.abs(np.sin(angle)) - 0.5 * height * np.abs(np.cos(angle))
+
+
 def claim6(d, config):
     (c,) = need(d, "C")
     scene = yaml.safe_load(c.attrs["scene"])
-    depth, h = scene["fluid"]["fill_depth"], scene["body"]["height"]
+    depth, h, w = scene["fluid"]["fill_depth"], scene["body"]["height"], scene["body"]["width"]
     d0 = float(c["d0"].min())
     betas = [float(b) for b in c["density_ratio"].values]
     parts, verdicts = [], []
@@ -190,9 +204,12 @@ def claim6(d, config):
     if 1.25 in betas:
         p = point(c, config, beta=1.25)
         y, end = c["body_y"].sel(p).values, reached(c, p)
-        hit = t[(y - h / 2) < 1.5 * d0]
+        a = c["body_angle"].sel(p).values
+        hit = t[lowest_point(y, a, w, h) < 1.5 * d0]
+        flat = t[(y - h / 2) < 1.5 * d0]
         t_hit = float(hit[0]) if hit.size else np.nan
-        parts.append((f"beta 1.25 reaches the bottom at {t_hit:.3g} s" if hit.size else
+        flat_note = f" (lies flat at {flat[0]:.3g} s)" if flat.size else ""
+        parts.append((f"beta 1.25 touches the bottom at {t_hit:.3g} s{flat_note}" if hit.size else
                       f"beta 1.25 does not reach the bottom by {end:.3g} s") + stopped_note(c, p))
         verdicts.append((1.5 <= t_hit <= 2.5) if hit.size else (None if end < 2.5 else False))
     if 1.0 in betas:
@@ -214,11 +231,11 @@ def claim6(d, config):
     if not parts:
         raise Unmeasurable("none of the density ratios 0.52, 1.0, 1.25 is in the sweep")
     if any(v is False for v in verdicts):
-        return measured, False, "a body does not behave as the paper says"
+        return measured, False, f"a body does not behave as the paper says ({CRITERION6})"
     if any(v is None for v in verdicts) or len(verdicts) < 3:
         raise Unmeasurable(f"a run stops before the time its part of the claim needs, or not every beta ran "
                            f"({measured})")
-    return measured, True, "touch-down 2 +- 0.5 s, dive 3 +- 0.5 s, beta 0.52 above d - h throughout"
+    return measured, True, CRITERION6
 
 
 def claim7(d, config):

@@ -60,8 +60,7 @@ def selected_point(ds, config, beta=None):
     point = {}
     dims = ds.attrs["sweep_dimensions"].split()
     if "wall_pressure" in dims:
-        bcs = list(ds["wall_pressure"].values)
-        point["wall_pressure"] = config["select"]["bc"] if config["select"]["bc"] in bcs else bcs[0]
+        point["wall_pressure"] = study.selected_bc(config, ds.attrs["scene_name"], ds["wall_pressure"].values)
     if "d0" in dims:
         point["d0"] = float(ds["d0"].min())
     if "density_ratio" in dims:

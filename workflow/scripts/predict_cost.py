@@ -95,7 +95,8 @@ def predict(study_config, meas, default_rate):
         m = meas[(meas["scene"] == row["scene"]) & (meas["t"] > 0)] if len(meas) else meas  # study scene keys
         speed = 1.0
         if len(m):
-            k = m["d0"].idxmin()
+            finished = m[m["status"] == "completed"]  # a diverged run's steps per second are no guide
+            k = (finished if len(finished) else m)["d0"].idxmin()
             sps = max(sps, m.loc[k, "steps"] / m.loc[k, "t"] * m.loc[k, "d0"] / scene["numerics"]["d0"])
             ok, measured = completed_runs(m)
             if len(ok):
@@ -134,8 +135,9 @@ def from_snakemake(smk):
     print(text)
     Path(smk.log[0]).write_text(text + "\n\nper run:\n" + runs.to_string(index=False) + "\n")
     write(frame, smk.output.csv, smk.output.md, f"Predicted cost of {target}",
-          [model + ".", "CPU hours on one thread per run; measured_cpu_h from the benchmark files of that "
-           "study's runs where they exist."])
+          [model + ".", "CPU hours as a cluster bills them: the job wall time of each run, one thread a run "
+           "(not the CPU time the process used, which is less when jobs share cores); measured_cpu_h is that "
+           "job wall time of the study's runs where they exist (study.job_wall_time)."])
 
 
 def main(argv=None):

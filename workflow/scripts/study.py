@@ -343,22 +343,35 @@ def finest(values):
     return min(float(v) for v in values)
 
 
+def selected_bc(config, scene, available):
+    """The wall condition a one-run figure or claim of ``scene`` reads: config ``select.bc`` if the scene
+    ran it, else the first of its sweep's (the scene's own ``sweep.bc``, else the study's) that it ran."""
+    available = list(available)
+    if config["select"]["bc"] in available:
+        return config["select"]["bc"]
+    entry = config.get("scenes", {}).get(scene, {})
+    order = (entry.get("sweep") or {}).get("bc") or config.get("sweep", {}).get("bc") or []
+    return next((b for b in order if b in available), available[0])
+
+
 # ---- experiments -------------------------------------------------------------------------------
 
 
 def experiment_specs(config, scene):
-    """Experimental series of a scene that exist on disk: ``{probe: spec}`` with an absolute ``file``.
+    """Experimental series of a scene: ``{probe: spec}`` with an absolute ``file``.
 
-    Config entries (``scenes.<S>.experiments``) first; any ``data/experiments/<scene>_<probe>.csv``
-    (columns time_s,value in SI) adds the probes not configured.
+    Config entries (``scenes.<S>.experiments``) first, each of which must exist (a mistyped path would
+    otherwise drop that series' criteria from the tables without a word); any
+    ``data/experiments/<scene>_<probe>.csv`` (columns time_s,value in SI) adds the probes not configured.
     """
     specs = {}
     defaults = {"label": "experiment", "time_scale": 1.0, "time_shift": 0.0, "value_scale": 1.0, "value_offset": 0.0}
     for probe, spec in (config["scenes"][scene].get("experiments") or {}).items():
         path = Path(spec["file"])
         path = path if path.is_absolute() else REPO / path
-        if path.is_file():
-            specs[probe] = {**defaults, **spec, "file": str(path)}
+        if not path.is_file():
+            raise StudyConfigError(f"config: scenes.{scene}.experiments.{probe}.file: {spec['file']!r} does not exist")
+        specs[probe] = {**defaults, **spec, "file": str(path)}
     for path in sorted((REPO / "data" / "experiments").glob(f"{scene}_*.csv")):
         probe = path.stem[len(scene) + 1:]
         specs.setdefault(probe, {**defaults, "file": str(path)})

@@ -84,15 +84,30 @@ def reference_label(rows):
     (``scene~C/bc~neumann/d0~0.005/beta~0.52``), else the reference kind (exact, experiment)."""
     if rows["reference"].iloc[0] != "finest run":
         return rows["reference"].iloc[0]
-    params = dict(part.split("~") for part in rows["reference_detail"].iloc[0].split(" [")[0].split("/")[1:])
+    detail = rows["reference_detail"].iloc[0]
+    params = dict(part.split("~") for part in detail.split(" [")[0].split("/")[1:])
     label = "finest " + study.BC_LABELS.get(params.get("bc"), params.get("bc", "run"))
-    return label + (f", {params['solver']}" if "solver" in params else "") + (", same beta" if "beta" in params else "")
+    label += (f", {params['solver']}" if "solver" in params else "") + (", same beta" if "beta" in params else "")
+    truncated = sorted({d.split(" [", 1)[1].rstrip("]") for d in rows["reference_detail"] if " [" in d})
+    return label + "".join(f" [{t}: errors over its span]" for t in truncated)  # e.g. "reference diverged"
 
 
 def error_vs_walltime(errors, outputs):
     usable = errors[(errors["reference"] != "self") & np.isfinite(errors["nrms"].astype(float))]
     P.cost_panels(usable, "nrms", ["scene", "probe"], "nrms error (1)", outputs,
                   title=lambda key, group: f"scene {key[0]}, {key[1]} (vs {reference_label(group)})")
+
+
+def cost_table(runs, errs):
+    """The runs' table with each run's nrms per probe (``nrms_<probe>``) and what it is measured against
+    (``errors_against``); a reference run's own errors (``self`` rows, zero by construction) are left blank."""
+    scored = errs[errs["reference"] != "self"]
+    pivot = scored.pivot_table(index="run", columns="probe", values="nrms", aggfunc="first", dropna=False)
+    pivot = pivot.reindex(columns=errs["probe"].unique())  # a probe scored only on reference runs stays a column
+    pivot.columns = [f"nrms_{c}" for c in pivot.columns]
+    against = errs.groupby("run", sort=False)["reference_detail"].first().rename("errors_against")
+    return (runs.merge(pivot, left_on="run", right_index=True, how="left")
+            .merge(against, left_on="run", right_index=True, how="left").drop(columns=["status_reason"]))
 
 
 def main(smk):
@@ -121,14 +136,14 @@ def main(smk):
            f"times and compared where it is defined; max_shift = {config['metrics']['max_shift']} s. nrms divides "
            "by the reference's largest value, which for an elevation above the bottom or a pressure includes the "
            "still-water part: a range-normalised error (rms / (max r - min r)) is larger by max|r| / (max r - min r)."])
-    pivot = errs.pivot_table(index="run", columns="probe", values="nrms", aggfunc="first", dropna=False)
-    pivot.columns = [f"nrms_{c}" for c in pivot.columns]
-    cost = runs.merge(pivot, left_on="run", right_index=True, how="left").drop(columns=["status_reason"])
-    write(cost, out.cost_csv, out.cost_md, "Error against cost",
+    write(cost_table(runs, errs), out.cost_csv, out.cost_md, "Error against cost",
           ["Every run with its job wall time, CPU time, peak memory (benchmark files) and its nrms error per "
-           "probe; see figure error_vs_walltime."])
+           "probe against the reference `errors_against` names (a reference run itself has no errors; a "
+           "reference that did not complete is flagged there, its errors cover the time it reached); see "
+           "figure error_vs_walltime."])
     error_vs_walltime(errs, [out.fig_png, out.fig_pdf])
     Path(smk.log[0]).write_text(f"{len(runs)} runs ({n_bad} not completed), {len(errs)} error rows\n")
 
 
-main(snakemake)  # noqa: F821
+if "snakemake" in globals():  # run by Snakemake's script directive; importable by the tests otherwise
+    main(snakemake)  # noqa: F821

@@ -15,8 +15,11 @@ are evaluated in the series' own dimensionless units (the CSV's columns: t / tim
 - ``rms_of_range``: the rms of run - experiment over the experiment's span, on the run's samples,
   divided by the experiment's range (max - min); the value is the error.
 
-A criterion is met when |error| <= ``tolerance`` (when it has one); a run that did not reach the end of
-the criterion's window, or whose signal is undefined there, is "not measurable".
+A criterion is met when |error| <= ``tolerance`` (when it has one). A criterion with a tolerance is
+missed ("outside") also by a run that diverged before the end of its window ("outside (diverged)") and,
+for an arrival, by a run whose signal is defined throughout the window but never positive ("outside
+(no impact)"); a run that failed or was stopped before the end of the window, or whose signal is
+undefined there, is "not measurable". The judged criteria, met or missed, are the table's denominator.
 """
 import sys
 from pathlib import Path
@@ -86,6 +89,24 @@ def file_units(spec, t, value=0.0):
             (np.asarray(value, float) - spec["value_offset"]) / spec["value_scale"])
 
 
+def unmeasured_verdict(criterion, status, reached, end, t, s):
+    """The verdict of a criterion with a tolerance that has no error: a divergence before the window's
+    end, or an arrival criterion whose run never presses in the window, misses it; anything else
+    (a failed or stopped run, an undefined signal) leaves it unjudged."""
+    if status == "diverged" and reached < end * (1 - 1e-9):
+        return "outside (diverged)"
+    if criterion["kind"] == "arrival" and reached >= end * (1 - 1e-9):
+        lo, hi = criterion["window"]
+        inside = (t >= lo) & (t <= hi)
+        if inside.any() and np.isfinite(s[inside]).all() and not np.any(s[inside] > 0):
+            return "outside (no impact)"
+    return "not measurable"
+
+
+def is_judged(verdicts):
+    return verdicts.isin(["within", "outside"]) | verdicts.str.startswith("outside (")
+
+
 def criterion_rows(scene, ds, config):
     rows = []
     t = ds["time"].values
@@ -104,11 +125,15 @@ def criterion_rows(scene, ds, config):
                        "bc": params.get("bc", ""), "d0": params.get("d0", np.nan),
                        "status": str(ds["status"].sel(point).values)}
                 run_value = exp_value = error = np.nan
-                if reached >= criterion_end(criterion, te) * (1 - 1e-9):
+                end = criterion_end(criterion, te)
+                if reached >= end * (1 - 1e-9):
                     run_value, exp_value, error = evaluate(criterion, tu, s, te, ve)
                 tol = criterion.get("tolerance")
-                verdict = ("not measurable" if not np.isfinite(error) else "reported" if tol is None
-                           else "within" if abs(error) <= tol else "outside")
+                if not np.isfinite(error):
+                    verdict = ("not measurable" if tol is None
+                               else unmeasured_verdict(criterion, row["status"], reached, end, tu, s))
+                else:
+                    verdict = "reported" if tol is None else "within" if abs(error) <= tol else "outside"
                 row.update(run=float(run_value), experiment=float(exp_value), error=float(error),
                            tolerance=np.nan if tol is None else float(tol), verdict=verdict,
                            job_wall_time_s=float(ds["benchmark_wall_time"].sel(point)),
@@ -124,14 +149,15 @@ def main(smk):
             rows += criterion_rows(scene, ds.load(), smk.config)
     table = pd.DataFrame(rows)
     n_met = int((table["verdict"] == "within").sum()) if len(table) else 0
-    n_judged = int(table["verdict"].isin(["within", "outside"]).sum()) if len(table) else 0
+    n_judged = int(is_judged(table["verdict"]).sum()) if len(table) else 0
     write(table, smk.output.csv, smk.output.md, "Validation against the experiments",
           ["Each criterion in the experiment's own dimensionless units (t sqrt(g/H), p / (rho g H) for the "
            "dam breaks; t sqrt(2g/L), z / L for the Koshizuka & Oka front; t / T and m for the Bouscasse "
            "gauge). `error` is relative (run / experiment - 1), except for the rms error, a fraction of "
            "the experiment's range; `tolerance` is the acceptance criterion of the project's validation (10 %). Definitions: "
            "workflow/scripts/validation_table.py.",
-           f"{n_met} of {n_judged} judged criteria within their tolerance."])
+           f"{n_met} of {n_judged} judged criteria within their tolerance (a run that diverged before a "
+           "criterion's window ended misses it; one that failed or was stopped leaves it unjudged)."])
     P.cost_panels(table.assign(abs_error=table["error"].abs()) if len(table) else table, "abs_error",
                   ["scene", "probe", "criterion"], "|error| (1)", [smk.output.png, smk.output.pdf],
                   title=lambda key, group: f"{key[0]} {key[1]}: {key[2]}", tolerance="tolerance")

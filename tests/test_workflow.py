@@ -460,6 +460,14 @@ def test_cost_model_takes_the_steps_a_scene_measured():
     _, runs, _ = predict(config, meas, 7e4)
     steps = runs.set_index("run")["steps"]
     assert steps["scene~A/bc~neumann/d0~0.01"] == 20000 and steps["scene~A/bc~neumann/d0~0.005"] == 40000
+    assert set(runs["steps_from"]) == {"its d0 = 0.01 run to 10 s, scaled by d0"}
+    diverged = pd.concat([meas, meas.assign(d0=0.005, steps=90000.0, t=1.0, status="diverged")], ignore_index=True)
+    _, runs, _ = predict(config, diverged, 7e4)  # its tiny last steps would predict 90,000 a second
+    assert runs.set_index("run")["steps"]["scene~A/bc~neumann/d0~0.005"] == 40000
+    config["run_scenes"] = ["A", "E"]  # E has no run: dt_max's steps, flagged as a lower bound
+    frame, runs, _ = predict(config, meas, 7e4)
+    assert set(runs.loc[runs["scene"] == "E", "steps_from"]) == {"1 / dt_max (no run of this scene measured: a lower bound)"}
+    assert frame.set_index("scene").loc["E", "steps_from"].endswith("a lower bound)")
 
 
 def test_cost_model_keeps_a_scene_s_own_speed():

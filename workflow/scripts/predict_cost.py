@@ -94,10 +94,14 @@ def predict(study_config, meas, default_rate):
         sps = 1.0 / scene["numerics"]["dt_max"]
         m = meas[(meas["scene"] == row["scene"]) & (meas["t"] > 0)] if len(meas) else meas  # study scene keys
         speed = 1.0
+        steps_from = "1 / dt_max (no run of this scene measured: a lower bound)"
         if len(m):
             finished = m[m["status"] == "completed"]  # a diverged run's steps per second are no guide
             k = (finished if len(finished) else m)["d0"].idxmin()
-            sps = max(sps, m.loc[k, "steps"] / m.loc[k, "t"] * m.loc[k, "d0"] / scene["numerics"]["d0"])
+            scaled = m.loc[k, "steps"] / m.loc[k, "t"] * m.loc[k, "d0"] / scene["numerics"]["d0"]
+            if scaled > sps:
+                steps_from = f"its d0 = {m.loc[k, 'd0']:g} run to {m.loc[k, 't']:g} s, scaled by d0"
+            sps = max(sps, scaled)
             ok, measured = completed_runs(m)
             if len(ok):
                 speed = float(np.median(measured / ok["n"].map(rate)))
@@ -105,17 +109,18 @@ def predict(study_config, meas, default_rate):
         seconds = n * steps / (rate(n) * speed)
         measured = measured_seconds(Path(study.REPO) / study_config["results_dir"] / "runs" / run)
         rows.append({"scene": row["scene"], "run": run, "particles": n, "steps": round(steps),
-                     "predicted_s": seconds, "measured_s": measured})
+                     "steps_from": steps_from, "predicted_s": seconds, "measured_s": measured})
     runs = pd.DataFrame(rows)
     per_scene = runs.groupby("scene", sort=False).agg(runs=("run", "size"), particles_max=("particles", "max"),
                                                       predicted_cpu_h=("predicted_s", "sum"),
-                                                      measured_cpu_h=("measured_s", lambda s: s.sum(min_count=1)))
+                                                      measured_cpu_h=("measured_s", lambda s: s.sum(min_count=1)),
+                                                      steps_from=("steps_from", lambda s: "; ".join(dict.fromkeys(s))))
     per_scene["predicted_cpu_h"] /= 3600
     per_scene["measured_cpu_h"] /= 3600
     per_scene = per_scene.reset_index()
     total = pd.DataFrame([{"scene": "total", "runs": len(runs), "particles_max": runs["particles"].max(),
                            "predicted_cpu_h": per_scene["predicted_cpu_h"].sum(),
-                           "measured_cpu_h": per_scene["measured_cpu_h"].sum(min_count=1)}])
+                           "measured_cpu_h": per_scene["measured_cpu_h"].sum(min_count=1), "steps_from": ""}])
     return pd.concat([per_scene, total], ignore_index=True), runs, model
 
 
@@ -137,7 +142,9 @@ def from_snakemake(smk):
     write(frame, smk.output.csv, smk.output.md, f"Predicted cost of {target}",
           [model + ".", "CPU hours as a cluster bills them: the job wall time of each run, one thread a run "
            "(not the CPU time the process used, which is less when jobs share cores); measured_cpu_h is that "
-           "job wall time of the study's runs where they exist (study.job_wall_time)."])
+           "job wall time of the study's runs where they exist (study.job_wall_time). steps_from says where a "
+           "scene's step counts come from: its finest completed measured run, scaled by d0, or, with no run "
+           "of the scene measured, 1 / dt_max, a lower bound (scene B's late flow takes 3.5 times as many)."])
 
 
 def main(argv=None):

@@ -144,7 +144,7 @@ def from_snakemake(smk):
            "(not the CPU time the process used, which is less when jobs share cores); measured_cpu_h is that "
            "job wall time of the study's runs where they exist (study.job_wall_time). steps_from says where a "
            "scene's step counts come from: its finest completed measured run, scaled by d0, or, with no run "
-           "of the scene measured, 1 / dt_max, a lower bound (scene B's late flow takes 3.5 times as many)."])
+           "of the scene measured, 1 / dt_max, a lower bound (scene B at d0 = 0.005 takes 3.5 times as many)."])
 
 
 def main(argv=None):

@@ -12,7 +12,7 @@ from solver.validation import curve_on
 from conftest import ROOT
 
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
-from claims import roughness  # noqa: E402
+from claims import period_peaks, roughness  # noqa: E402
 from metrics import errors  # noqa: E402
 from validation_table import criterion_end, evaluate, is_judged, unmeasured_verdict  # noqa: E402
 
@@ -124,3 +124,19 @@ def test_a_diverged_or_silent_run_misses_a_criterion_and_a_failed_one_is_unjudge
     verdicts = pd.Series(["within", "outside", "outside (diverged)", "outside (no impact)", "not measurable",
                           "reported"])
     assert is_judged(verdicts).tolist() == [True, True, True, True, False, False]
+
+
+def test_period_peaks_are_one_a_cycle_and_a_spike_moves_only_its_own():
+    """Claim 1's P1 peaks: the largest sample of each whole excitation period. A sine of amplitude 1
+    gives 1 in each of its 10 whole periods in 9.8 s; one 5x spike raises the largest sample to 5 but
+    the median peak not at all."""
+    period = 2 * np.pi / 6.85
+    t = np.round(np.arange(0.2, 10.0 + 1e-9, DT), 2)
+    s = xr.DataArray(np.sin(6.85 * t), coords={"time": t}, dims="time")
+    peaks = period_peaks(s, period)
+    assert peaks.size == int((10.0 - 0.2) / period) == 10 and np.allclose(peaks, 1.0, atol=2e-3)
+    spiky = s.copy()
+    spiky[400] = 5.0
+    peaks = period_peaks(spiky, period)
+    assert float(spiky.max()) == 5.0 and np.median(peaks) == pytest.approx(np.median(period_peaks(s, period)))
+    assert np.sum(peaks > 1.5) == 1

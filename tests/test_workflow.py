@@ -557,3 +557,28 @@ def test_a_scene_without_the_selected_wall_condition_shows_the_same_run_in_every
     assert plotting.selected_point(ds, config) == {"wall_pressure": "hydrostatic", "d0": 0.005}
     assert study.selected_bc(config, "Y", ["hydrostatic", "dirichlet"]) == "dirichlet"  # the study's order
     assert study.selected_bc(config, "Y", ["dirichlet", "neumann"]) == "neumann"  # select.bc when it ran
+
+
+def test_claim1_reads_the_peaks_of_every_cycle_not_one_sample():
+    """Claim 1 ("C2 oscillates and under-predicts the P1 peaks"): C2 rougher and 10 % lower every cycle,
+    but with one spike of twice C1's peak, under-predicts the peaks (their median per excitation
+    period); the largest single sample is reported beside them."""
+    import importlib
+    claims = importlib.import_module("claims")
+    t = np.round(np.arange(0, 10.001, 0.01), 2)
+    c1 = 2000 + 1000 * np.sin(6.85 * t)
+    c2 = 2000 + 900 * np.sin(6.85 * t) + 100 * np.sin(2 * np.pi * 30 * t)
+    c2[500] = 6000.0
+    pressure = np.array([[[c1], [c2]]])
+    scene = xr.Dataset(
+        {"pressure": (("pressure_probe", "wall_pressure", "d0", "time"), pressure),
+         "time_reached": (("wall_pressure", "d0"), [[10.0], [10.0]]),
+         "status": (("wall_pressure", "d0"), [["completed"], ["completed"]])},
+        coords={"time": t, "wall_pressure": ["neumann", "dirichlet"], "pressure_probe": ["P1"], "d0": [0.005]},
+        attrs={"scene_name": "A", "sweep_dimensions": "wall_pressure d0",
+               "scene": yaml.safe_dump({"excitation": {"type": "one_minus_cos", "amplitude": 0.005, "omega": 6.85}})})
+    config = {"select": {"bc": "neumann", "beta": 0.52}, "metrics": {"smoothing_window": 0.1},
+              "output": {"sample_interval": 0.01}}
+    measured, ok, _ = claims.claim1({"A": scene}, config)
+    assert ok, measured
+    assert "median of 10 periods' largest" in measured and "largest sample C1 3000 Pa, C2 6000 Pa" in measured

@@ -66,6 +66,22 @@ def roughness(s, window, dt):
     return float(np.sqrt(np.mean((v[core] - smooth[core]) ** 2)) / np.max(np.abs(v[core])))
 
 
+def period_peaks(s, period):
+    """The largest sample of each whole excitation period of ``s`` (counted from its first defined
+    sample): the recurring peaks of a sloshing pressure, one a cycle, so that an isolated one-sample
+    spike moves one of them and not their median."""
+    v, t = s.values, s["time"].values
+    ok = np.isfinite(v)
+    t0, t1 = t[ok].min(), t[ok].max()
+    n = int(np.floor((t1 - t0) / period + 1e-9))
+    cycle = np.floor((t - t0) / period + 1e-9)
+    return np.array([np.nanmax(np.where((cycle == k) & ok, v, np.nan)) for k in range(n)])
+
+
+def excitation_period(ds):
+    return 2 * np.pi / yaml.safe_load(ds.attrs["scene"])["excitation"]["omega"]
+
+
 def end_time(ds):
     return float(ds["time"].max())
 
@@ -104,11 +120,14 @@ def claim1(d, config):
     require_completed(a, c2, "C2")
     s1, s2 = (series(a, "P1", p, 2 * w) for p in (c1, c2))
     r1, r2 = (roughness(s, w, dt) for s in (s1, s2))
-    k1, k2 = (float(s.max()) for s in (s1, s2))
+    period = excitation_period(a)
+    (n, k1), (_, k2) = ((len(pk), float(np.median(pk))) for pk in (period_peaks(s, period) for s in (s1, s2)))
+    m1, m2 = (float(s.max()) for s in (s1, s2))
     ok = r2 > r1 and k2 < k1
-    return (f"P1 roughness C1 {r1:.3g}, C2 {r2:.3g}; P1 peak C1 {k1:.4g} Pa, C2 {k2:.4g} Pa (d0 = {c1['d0']:g} m, "
-            f"t >= {2 * w:g} s)", ok, "roughness = rms(p - moving average over smoothing_window) / max|p|; "
-            "reproduced if C2 is rougher and its peak lower")
+    return (f"P1 roughness C1 {r1:.3g}, C2 {r2:.3g}; P1 peaks (median of {n} periods' largest) C1 {k1:.4g} Pa, "
+            f"C2 {k2:.4g} Pa; largest sample C1 {m1:.4g} Pa, C2 {m2:.4g} Pa (d0 = {c1['d0']:g} m, t >= {2 * w:g} s)",
+            ok, "roughness = rms(p - moving average over smoothing_window) / max|p|; peaks = the largest sample "
+            "of each excitation period; reproduced if C2 is rougher and its median peak lower")
 
 
 def claim2(d, config):
@@ -169,19 +188,26 @@ def claim5(d, config):
         require_time(ds, config, 2.5)
         require_completed(ds, p, what)  # the peaks after 2 s must cover the same times in all three
     depth = yaml.safe_load(e.attrs["scene"])["fluid"]["fill_depth"]
+    period = excitation_period(e)
 
-    def amplitudes(ds, p):
-        return (float(series(ds, "P3", p, 2.0).max()), float(series(ds, "P4", p, 2.0).max()) - depth)
+    def amplitudes(ds, p, peak):
+        return peak(series(ds, "P3", p, 2.0)), peak(series(ds, "P4", p, 2.0)) - depth
 
-    pe, ee = amplitudes(e, point(e, config))
-    pd_, ed = amplitudes(dd, point(dd, config))
-    pc, ec = amplitudes(c, point(c, config, beta=0.52))
-    red = (1 - pd_ / pe, 1 - ed / ee)
-    body = (pc / pe - 1, ec / ee - 1)
+    def changes(peak):
+        pe, ee = amplitudes(e, point(e, config), peak)
+        pd_, ed = amplitudes(dd, point(dd, config), peak)
+        pc, ec = amplitudes(c, point(c, config, beta=0.52), peak)
+        return (1 - pd_ / pe, 1 - ed / ee), (pc / pe - 1, ec / ee - 1)
+
+    red, body = changes(lambda s: float(np.median(period_peaks(s, period))))
+    red_max, body_max = changes(lambda s: float(s.max()))
     ok = 0.05 <= red[0] <= 0.25 and 0.18 <= red[1] <= 0.38 and abs(body[0]) < 0.1 and abs(body[1]) < 0.1
-    return (f"t >= 2 s: baffle lowers P3 peak by {100 * red[0]:.1f} %, P4 peak rise by {100 * red[1]:.1f} %; "
-            f"body (beta 0.52) changes them by {100 * body[0]:+.1f} %, {100 * body[1]:+.1f} %", ok,
-            "reproduced if the baffle's reductions are 15 +- 10 % and 28 +- 10 % and the body's changes below 10 %")
+    return (f"t >= 2 s, median period peaks: baffle lowers P3 by {100 * red[0]:.1f} %, P4 rise by "
+            f"{100 * red[1]:.1f} %; body (beta 0.52) changes them by {100 * body[0]:+.1f} %, {100 * body[1]:+.1f} % "
+            f"(by the largest sample: {100 * red_max[0]:.1f}, {100 * red_max[1]:.1f}; {100 * body_max[0]:+.1f}, "
+            f"{100 * body_max[1]:+.1f} %)", ok,
+            "peaks = the largest sample of each excitation period, P4's above the still level; reproduced if the "
+            "baffle's reductions are 15 +- 10 % and 28 +- 10 % and the body's changes below 10 %")
 
 
 CRITERION6 = ("touch-down (the lowest corner within 1.5 d0 of the floor) at 2 +- 0.5 s, dive at 3 +- 0.5 s, "

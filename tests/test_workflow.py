@@ -230,7 +230,9 @@ def test_smoke_dag_end_to_end(tmp_path):
     assert out.returncode == 0, out.stdout[-4000:] + out.stderr[-4000:]
     again = snakemake(*args, "-n")  # the solver fingerprint is stable: a second call has nothing to do
     assert again.returncode == 0 and "Nothing to be done" in again.stdout + again.stderr, again.stdout[-3000:]
-    edited = snakemake(*args[:-2], "metrics={max_shift: 0.05}", "--cores", "2", "-n")  # args[:-2] ends in --config
+    edit = tmp_path / "edit.yaml"  # --config would pass 0.05 as a string
+    edit.write_text("metrics: {max_shift: 0.05}\n")
+    edited = snakemake("--configfile", str(CONFIG), str(SMOKE), str(edit), *args[3:], "-n")
     rules = set(re.findall(r"^(?:local)?rule (\w+):", edited.stdout + edited.stderr, re.M))
     assert {"collect", "tables", "claims", "validation"} <= rules and not rules & {"simulate", "simulate_stability"}, \
         rules  # a changed setting of the post-processing reruns it, not the runs

@@ -584,3 +584,38 @@ def test_claim1_reads_the_peaks_of_every_cycle_not_one_sample():
     measured, ok, _ = claims.claim1({"A": scene}, config)
     assert ok, measured
     assert "median of 10 periods' largest" in measured and "largest sample C1 3000 Pa, C2 6000 Pa" in measured
+
+
+def test_claim5_reads_the_baffle_and_the_body_by_their_period_peaks():
+    """Claim 5 on synthetic scenes: the baffle scales P3 by 0.85 and P4's rise by 0.72, the body changes
+    them by 2 %: reproduced, by the median period peaks, although one 10 kPa sample in D's P3 makes its
+    largest sample the higher (reported beside)."""
+    import importlib
+    claims = importlib.import_module("claims")
+    t = np.round(np.arange(0, 10.001, 0.01), 2)
+    wave = np.sin(7.4 * t)
+
+    def scene(name, p3, p4, body=False):
+        dims = ("d0", "density_ratio") if body else ("d0",)
+        shape = (1, 1) if body else (1,)
+        data = {"pressure": (("pressure_probe", *dims, "time"), p3.reshape(1, *shape, -1)),
+                "elevation": (("gauge", *dims, "time"), p4.reshape(1, *shape, -1)),
+                "time_reached": (dims, np.full(shape, 10.0)), "status": (dims, np.full(shape, "completed"))}
+        coords = {"time": t, "pressure_probe": ["P3"], "gauge": ["P4"], "d0": [0.005]}
+        if body:
+            coords["density_ratio"] = [0.52]
+        attrs = {"scene_name": name, "sweep_dimensions": " ".join(dims),
+                 "scene": yaml.safe_dump({"fluid": {"fill_depth": 0.3},
+                                          "excitation": {"type": "sine", "amplitude": 0.004, "omega": 7.4}})}
+        return xr.Dataset(data, coords=coords, attrs=attrs)
+
+    e_p3, e_p4 = 2450 + 200 * wave, 0.3 + 0.05 * wave
+    d_p3 = 0.85 * e_p3
+    d_p3[600] = 10_000.0
+    datasets = {"E": scene("E", e_p3, e_p4), "D": scene("D", d_p3, 0.3 + 0.72 * 0.05 * wave),
+                "C": scene("C", 1.02 * e_p3, 0.3 + 1.02 * 0.05 * wave, body=True)}
+    config = {"select": {"bc": "neumann", "beta": 0.52}}
+    measured, ok, _ = claims.claim5(datasets, config)
+    assert ok, measured
+    assert "baffle lowers P3 by 15.0 %, P4 rise by 28.0 %; body (beta 0.52) changes them by +2.0 %, +2.0 %" in measured
+    assert "by the largest sample: -277.4" in measured  # the spike: 10,000 Pa against E's 2,650

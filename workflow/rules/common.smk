@@ -15,8 +15,7 @@ if _problems:
 validate(config, schema=str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"))  # + defaults
 try:
     TABLE = study.run_table(config)  # the study's runs and the stability variants, one row each
-    for _scene in config["run_scenes"]:
-        study.experiment_specs(config, _scene)  # a configured experiment file that is missing
+    EXPERIMENTS = {s: study.experiment_specs(config, s) for s in config["run_scenes"]}  # files checked once
 except study.StudyConfigError as err:
     raise WorkflowError(str(err))
 RUNS = study.main_runs(TABLE)
@@ -188,8 +187,8 @@ def snapshot_run_files(wildcards):
 
 
 def experiment_files(scene):
-    """Experiment CSVs that exist for a scene: {probe: spec} (config entries, else data/experiments/)."""
-    return study.experiment_specs(config, scene)
+    """Experiment CSVs of a scene: {probe: spec} (config entries, else data/experiments/)."""
+    return EXPERIMENTS[scene]
 
 
 def all_experiment_files(wildcards=None):

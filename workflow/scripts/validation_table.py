@@ -104,7 +104,7 @@ def unmeasured_verdict(criterion, status, reached, end, t, s):
 
 
 def is_judged(verdicts):
-    return verdicts.isin(["within", "outside"]) | verdicts.str.startswith("outside (")
+    return verdicts.str.startswith(("within", "outside"))
 
 
 def criterion_rows(scene, ds, config):

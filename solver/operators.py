@@ -492,16 +492,16 @@ def body_collisions(ptr, idx, kind, side, mass, x, y, u, v, distance, restitutio
                 nx, ny, close = _contact_normal(i, j, x, y, d2)
                 if not close:
                     continue
-                caught = caught_as_wall and _pushed_onto_wall(i, nx, ny, ptr, idx, kind, side, x, y, d2, cut_x,
-                                                              cut_top, wall_nx, wall_ny)
-                if sweep > 0 and not caught:
-                    continue
                 qx = x[j] - cx
                 qy = y[j] - cy
                 uj = rigid[2] - rigid[4] * qy
                 vj = rigid[3] + rigid[4] * qx
                 vn = (u[i] - uj) * nx + (v[i] - vj) * ny
                 if vn >= 0.0:
+                    continue  # before the wall test below, which walks i's neighbours
+                caught = caught_as_wall and _pushed_onto_wall(i, nx, ny, ptr, idx, kind, side, x, y, d2, cut_x,
+                                                              cut_top, wall_nx, wall_ny)
+                if sweep > 0 and not caught:
                     continue
                 q_cross_n = qx * ny - qy * nx
                 inv_mass_i = 0.0 if caught else 1.0 / mass[i]  # a caught particle is immovable
